@@ -12,6 +12,9 @@
 #   -P "materials.al.fracture={model: void_fraction, max_void_fraction: 0.1}"
 #   -P "materials.cu.fracture=null"        (pyKO's Cu reaches 0.901 rho0 and never fails)
 # 100 + 200 + 200 particles (pyKO's cell counts).
+# EOS in tension: pyKO's MGR form, the linear p = rho0 c0^2 mu + Gamma0 rho0 e below rho0
+# (`expansion: {alpha: 0, beta: 0}`; the default damps the cold tension, peak ~4.5 GPa, which
+# pyKO's own rule above, needing 6-7 GPa, could never reach).
 run:
   end_time: 4 us
   snapshot_every: 0.5 us
@@ -19,11 +22,13 @@ domain:
   ndim: 1
 materials:
   al:
-    eos: {type: mie_gruneisen, rho0: 2700 kg/m^3, c0: 5200 m/s, s: 1.5, gamma0: 2.0}
+    eos: {type: mie_gruneisen, rho0: 2700 kg/m^3, c0: 5200 m/s, s: 1.5, gamma0: 2.0,
+          expansion: {alpha: 0, beta: 0}}
     strength: {type: elastic_plastic, shear_modulus: 26 GPa, yield_stress: 207 MPa}
     fracture: {model: void_fraction, max_void_fraction: 0.1, spall_strength: 276 MPa, combine: either}
   cu:
-    eos: {type: mie_gruneisen, rho0: 8930 kg/m^3, c0: 3900 m/s, s: 1.49, gamma0: 1.99}
+    eos: {type: mie_gruneisen, rho0: 8930 kg/m^3, c0: 3900 m/s, s: 1.49, gamma0: 1.99,
+          expansion: {alpha: 0, beta: 0}}
     strength: {type: elastic_plastic, shear_modulus: 46 GPa, yield_stress: 95.6 MPa}
     fracture: {model: spall, spall_strength: 1.9 GPa, mode: fail}
 bodies:

@@ -56,3 +56,8 @@ physics:
   smoothing: {eta: 1.3}
 integrator:
   cfl: 0.3
+# A checkpoint every 1,000 steps (a full run takes 10,000-30,000): a run stopped by the dt-collapse
+# guard can be examined, and continued, from the last one.
+checkpoint:
+  every_steps: 1000
+  keep: 2

@@ -125,8 +125,8 @@ def test_mie_gruneisen_tension_branch_continuous_at_mu_zero(name, energy):
     assert abs(above[0] - below[0]) <= 1e-10 * max(abs(below[0]), bulk_modulus)
     assert above[1] == pytest.approx(below[1], rel=1e-10)
     # The two branches also have the same slope there: dp/drho|e = c0^2 on both sides.
-    f_t, df_t = mg.cold_part(rho0 * (1 - 1e-9), params)
-    f_c, df_c = mg.cold_part(rho0 * (1 + 1e-9), params)
+    f_t, df_t = mg.cold_part(rho0 * (1 - 1e-12), params)   # C1, not C2: probe close to rho0
+    f_c, df_c = mg.cold_part(rho0 * (1 + 1e-12), params)
     assert df_t == pytest.approx(df_c, rel=1e-8)
     assert df_t == pytest.approx(params[mg.C0] ** 2, rel=1e-8)
 
@@ -156,11 +156,19 @@ def test_mie_gruneisen_hugoniot_singularity_is_capped(name):
 
 
 def test_mie_gruneisen_sound_speed_floor_in_deep_tension():
+    """Cold material stretched past the spinodal of the damped cold term (1 + beta mu (rho0/rho)^2
+    < 0, below 0.854 rho0 at beta = 5) is in tension with dp/drho < 0: c is the floor. The linear
+    form (alpha = beta = 0) stays in tension at any expansion and is floored there too."""
     params = mg_params("ofhc_copper")
-    for rho in (0.5, 1e-3, 1e-9):                      # stretched far below rho0 = 8.93
-        p, c = mg.pressure_sound_speed(rho, 0.01, params)
+    for rho in (0.8 * 8.93, 0.6 * 8.93):
+        p, c = mg.pressure_sound_speed(rho, 0.0, params)
         assert math.isfinite(p) and p < 0
         assert c == pytest.approx(mg.CS_FLOOR_FRACTION * params[mg.C0])
+    linear = mg_params("ofhc_copper", expansion={"alpha": 0, "beta": 0})
+    for rho in (0.5, 1e-3, 1e-9):                      # stretched far below rho0 = 8.93
+        p, c = mg.pressure_sound_speed(rho, 0.01, linear)
+        assert math.isfinite(p) and p < 0
+        assert c == pytest.approx(mg.CS_FLOOR_FRACTION * linear[mg.C0])
 
 
 def test_tensile_limit_hook():

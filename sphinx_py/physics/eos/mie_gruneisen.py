@@ -11,15 +11,37 @@ Compression (mu = rho/rho0 - 1 >= 0), with eta = 1 - rho0/rho the volumetric com
 Mie-Grüneisen EOS referred to the Hugoniot, with Gamma/V = Gamma0/V0 held constant; the form used by
 Libersky et al. 1993 and Benz & Asphaug 1994.)
 
-Tension (mu < 0): the Hugoniot has no meaning there, so the linear (elastic) form
+Expansion (mu < 0): the Hugoniot has no meaning there. Holding Gamma rho = Gamma0 rho0 and the
+linear cold term rho0 c0^2 mu down to rho -> 0 (the old form, MG-2 below with alpha = beta = 0)
+makes an expanded hot particle a gas with an effective Gamma = Gamma0 rho0/rho: at rho0/93 and
+161 MJ/kg aluminium gets 782 GPa (Gamma ~ 180), and the cold term tends to -rho0 c0^2 (a vapour
+in tension). The expanded branch follows Tillotson's (Tillotson 1962, GA-3216; Melosh 1989,
+"Impact Cratering", app. II): with z = rho0/rho - 1 >= 0,
 
-    p = rho0 c0^2 mu + Gamma0 rho0 e                                                     (MG-2)
+    p = rho0 c0^2 mu exp(-beta z) + G(rho) e                                             (MG-2)
+    G(rho) = Gamma rho = Gamma0 rho0 w + Gamma_gas rho (1 - w),   w = exp(-alpha z^2)
 
-is used. At mu = 0 both forms give p = Gamma0 rho0 e and dp/drho|e = c0^2, so pressure and bulk
-sound speed are continuous (C1) across the branch point.
+- the cold (elastic) term keeps its slope c0^2 at rho0 and fades with expansion; its tension
+  peaks where 1 + beta mu (rho0/rho)^2 = 0 (rho = 0.854 rho0, -0.062 rho0 c0^2 ~ -4.6 GPa for
+  aluminium at beta = 5), far beyond the spall strengths of the decks (0.28-0.6 GPa); at the
+  spall point the tension for a given strain is lower by the fraction beta |mu| (second order in
+  strain: 4 % at 0.6 GPa in aluminium, |mu| = 8e-3), the elastic wave speed c0 is unchanged;
+- the thermal coefficient G blends from Gamma0 rho0 (value and dG/drho = 0 at rho0, as the
+  compressed branch) to a gas Gamma_gas rho: p/(rho e) -> Gamma_gas as rho -> 0 (the vapour
+  state above gives ~2.3 GPa). This is Tillotson's expanded form with b = 0 and A mu damped
+  by exp(-beta z) alone; Tillotson's exp(-alpha z^2) on the cold term is not taken, so that the
+  cold slope at rho0 is c0^2 without it too.
+Defaults gamma_gas = 0.5, alpha = beta = 5: Tillotson's a, alpha, beta shared by aluminium, iron
+and basalt in Melosh (1989) table AII.3 and Benz & Asphaug (1999) (the library's
+`aluminium_tillotson`, `iron_tillotson`, `basalt`). `expansion: {alpha: 0, beta: 0}` gives the old
+linear form p = rho0 c0^2 mu + Gamma0 rho0 e bit for bit (pyKO's MGR form; spall_pyko_test9).
+At mu = 0 both branches give p = Gamma0 rho0 e and dp/drho|e = c0^2, dp/de = Gamma0 rho0,
+so pressure and bulk sound speed are continuous (C1) across the branch point for every e.
 
-Sound speed (isentropic): c^2 = dp/drho|e + (p / rho^2) dp/de|rho, with dp/de|rho = Gamma0 rho0;
-floored at (CS_FLOOR_FRACTION c0)^2 so that strongly stretched hot material never gives c^2 <= 0.
+Sound speed (isentropic): c^2 = dp/drho|e + (p / rho^2) dp/de|rho, with dp/de|rho = G(rho) and
+dp/drho|e = df/drho + e dG/drho from the exact derivatives; floored at (CS_FLOOR_FRACTION c0)^2,
+which acts in cold material stretched past the spinodal (dp/drho < 0), and catches any 0/0 of
+rho -> 0 (rho^2 underflows below 1e-154 g/cm^3): c is never NaN for rho > 0 and finite e.
 
 Hugoniot singularity: p_H diverges as s eta -> 1 (rho -> rho0 s/(s-1)). Beyond
 eta_max = (1 - HUGONIOT_MARGIN) min(1/s, 1) the energy-independent part f = p_H (1 - Gamma0 eta/2)
@@ -32,7 +54,7 @@ Tension hook: `evaluate` writes the raw (possibly negative) pressure. The deck's
 pure function `tensile_limited(p, p_min)`.
 
 params layout (code units: g/cm^3, cm/us, Mbar):
-    [RHO0, C0, S, GAMMA0, P_MIN, ETA_MAX, CS_MIN]
+    [RHO0, C0, S, GAMMA0, P_MIN, ETA_MAX, CS_MIN, GAMMA_GAS, ALPHA, BETA]
 """
 from typing import Literal, Optional
 
@@ -44,11 +66,27 @@ from ...config.quantity import Density, Pressure, Velocity
 
 NAME = "mie_gruneisen"
 
-RHO0, C0, S, GAMMA0, P_MIN, ETA_MAX, CS_MIN = range(7)
-N_PARAMS = 7
+RHO0, C0, S, GAMMA0, P_MIN, ETA_MAX, CS_MIN, GAMMA_GAS, ALPHA, BETA = range(10)
+N_PARAMS = 10
 
 HUGONIOT_MARGIN = 0.05      # eta_max = (1 - margin)/s: 1 - s eta never drops below 0.05
 CS_FLOOR_FRACTION = 0.01    # c >= 0.01 c0
+GAMMA_GAS_DEFAULT = 0.5     # Tillotson a of Al, Fe, basalt (Melosh 1989 table AII.3)
+Z_MAX = 1e100               # z = rho0/rho - 1 held below this: alpha z^2 stays finite (0 * inf
+                            # is NaN at alpha = 0); w and D are 0 (or 1 at alpha, beta = 0) there
+
+
+class ExpansionDeck(BaseModel):
+    """The expanded branch (rho < rho0, MG-2): defaults are Tillotson's a, alpha, beta common to
+    aluminium, iron and basalt (Melosh 1989 table AII.3; Benz & Asphaug 1999)."""
+    model_config = ConfigDict(extra="forbid")
+    gamma_gas: Optional[float] = Field(
+        None, ge=0, description="Grüneisen parameter of the fully expanded state, p -> gamma_gas "
+        "rho e as rho -> 0 (Tillotson a); default 0.5, or 0 when gamma0 = 0 (a mechanical law stays one)")
+    alpha: float = Field(5.0, ge=0, description="decay of Gamma0 rho0 towards gamma_gas rho, "
+                         "exp(-alpha (rho0/rho - 1)^2) (Tillotson alpha); 0 keeps Gamma rho = Gamma0 rho0")
+    beta: float = Field(5.0, ge=0, description="decay of the cold tension rho0 c0^2 mu, "
+                        "exp(-beta (rho0/rho - 1)) (Tillotson beta); 0 keeps it linear")
 
 
 class MieGruneisenDeck(BaseModel):
@@ -62,6 +100,10 @@ class MieGruneisenDeck(BaseModel):
     p_min: Optional[Pressure] = Field(
         None, le=0, description="most negative pressure the material holds (minus the spall strength); "
         "stored for the fracture model, never applied by the EOS itself; default: no limit")
+    expansion: ExpansionDeck = Field(
+        default_factory=ExpansionDeck, description="expanded states rho < rho0: the cold tension "
+        "fades and Gamma rho falls to a gas value (Tillotson's expanded form); "
+        "{alpha: 0, beta: 0}: the linear form p = rho0 c0^2 mu + Gamma0 rho0 e")
 
 
 DECK_MODEL = MieGruneisenDeck
@@ -73,6 +115,11 @@ def parameters(deck: MieGruneisenDeck) -> np.ndarray:
     params[P_MIN] = -np.inf if deck.p_min is None else deck.p_min
     params[ETA_MAX] = (1.0 - HUGONIOT_MARGIN) * (min(1.0 / deck.s, 1.0) if deck.s > 0 else 1.0)
     params[CS_MIN] = CS_FLOOR_FRACTION * deck.c0
+    expansion = deck.expansion
+    gamma_gas = expansion.gamma_gas
+    if gamma_gas is None:
+        gamma_gas = GAMMA_GAS_DEFAULT if deck.gamma0 > 0 else 0.0
+    params[GAMMA_GAS], params[ALPHA], params[BETA] = gamma_gas, expansion.alpha, expansion.beta
     return params
 
 
@@ -101,43 +148,89 @@ def _compressed_part(eta, params):
 
 
 @nb.njit(cache=True)
-def cold_part(rho, params):
-    """(f, df/drho) with p = f(rho) + Gamma0 rho0 e: the energy-independent part of the EOS."""
+def _compressed_cold(rho, params):
+    """(f, df/drho) of the energy-independent part for rho >= rho0 (MG-1, tangent past ETA_MAX)."""
     rho0 = params[RHO0]
     c0 = params[C0]
-    if rho >= rho0:
-        eta = 1.0 - rho0 / rho
-        eta_max = params[ETA_MAX]
-        if eta <= eta_max:
-            f, df_deta = _compressed_part(eta, params)
-        else:
-            f_m, df_m = _compressed_part(eta_max, params)
-            df_deta = max(df_m, rho0 * c0 * c0)
-            f = f_m + df_deta * (eta - eta_max)
-        return f, df_deta * rho0 / (rho * rho)
-    return rho0 * c0 * c0 * (rho / rho0 - 1.0), c0 * c0
+    eta = 1.0 - rho0 / rho
+    eta_max = params[ETA_MAX]
+    if eta <= eta_max:
+        f, df_deta = _compressed_part(eta, params)
+    else:
+        f_m, df_m = _compressed_part(eta_max, params)
+        df_deta = max(df_m, rho0 * c0 * c0)
+        f = f_m + df_deta * (eta - eta_max)
+    return f, df_deta * rho0 / (rho * rho)
 
 
 @nb.njit(cache=True)
+def _expanded(rho, params):
+    """(f, df/drho, G, dG/drho) of MG-2 for rho < rho0: p = f + G e.  At alpha = beta = 0 the
+    factors are exactly 1 and the added terms exactly 0, so the linear form comes out bit for bit."""
+    rho0 = params[RHO0]
+    c0 = params[C0]
+    q = rho0 / rho
+    z = min(q - 1.0, Z_MAX)
+    q = z + 1.0
+    mu = rho / rho0 - 1.0
+    damp = np.exp(-params[BETA] * z)                       # cold tension fades: exp(-beta z)
+    f = rho0 * c0 * c0 * mu * damp
+    # d/drho [mu exp(-beta z)] = exp(-beta z) (1/rho0 + beta mu rho0/rho^2)
+    df = c0 * c0 * damp * (1.0 + params[BETA] * mu * q * q)
+    w = np.exp(-params[ALPHA] * z * z)                     # Gamma0 rho0 -> Gamma_gas rho
+    k = params[GAMMA0] * rho0
+    g_gas = params[GAMMA_GAS]
+    g = k * w + g_gas * rho * (1.0 - w)
+    # dw/drho = 2 alpha z w rho0/rho^2; written as (2 alpha z w q)/rho so that alpha = 0 gives 0
+    dg = g_gas * (1.0 - w) + (k - g_gas * rho) * (2.0 * params[ALPHA] * z * w * q) / rho
+    return f, df, g, dg
+
+
+@nb.njit(cache=True)
+def cold_part(rho, params):
+    """(f, df/drho) with p = f(rho) + G(rho) e: the energy-independent part of the EOS."""
+    if rho >= params[RHO0]:
+        return _compressed_cold(rho, params)
+    f, df, _, _ = _expanded(rho, params)
+    return f, df
+
+
+@nb.njit(cache=True)
+def thermal_coefficient(rho, params):
+    """(G, dG/drho) with G = Gamma rho = dp/de|rho: Gamma0 rho0 for rho >= rho0, MG-2 below."""
+    if rho >= params[RHO0]:
+        return params[GAMMA0] * params[RHO0], 0.0
+    _, _, g, dg = _expanded(rho, params)
+    return g, dg
+
+
+@nb.njit(cache=True, error_model="numpy")    # rho^2 underflows below 1e-154: 0/0 -> NaN -> floor
 def pressure_sound_speed(rho, e, params):
     """(p, c) at density rho and specific internal energy e (MG-1 / MG-2); p is the raw pressure."""
-    k = params[GAMMA0] * params[RHO0]
-    f, df = cold_part(rho, params)
-    p = f + k * e
-    c2 = df + p * k / (rho * rho)
     c_min = params[CS_MIN]
+    if rho >= params[RHO0]:
+        k = params[GAMMA0] * params[RHO0]
+        f, df = _compressed_cold(rho, params)
+        p = f + k * e
+        c2 = df + p * k / (rho * rho)
+    else:
+        f, df, g, dg = _expanded(rho, params)
+        p = f + g * e
+        c2 = df + dg * e + p * g / (rho * rho)
     if not c2 > c_min * c_min:
         c2 = c_min * c_min
     return p, np.sqrt(c2)
 
 
 def specific_energy_from_pressure(rho: float, p: float, params: np.ndarray) -> float:
-    """The e with p(rho, e) = p (exact: p is linear in e at fixed rho).  With Gamma0 = 0 the
-    pressure does not depend on e: it is f(rho) whatever the deck asks, and e starts at 0."""
-    if params[GAMMA0] == 0.0:
+    """The e with p(rho, e) = p (exact: p is linear in e at fixed rho).  Where G(rho) = 0 (Gamma0
+    = 0 at rho >= rho0) the pressure does not depend on e: it is f(rho) whatever the deck asks,
+    and e starts at 0."""
+    g, _ = thermal_coefficient(float(rho), params)
+    if g == 0.0:
         return 0.0
     f, _ = cold_part(float(rho), params)
-    return (p - f) / (params[GAMMA0] * params[RHO0])
+    return (p - f) / g
 
 
 @nb.njit(cache=True)
