@@ -160,6 +160,19 @@ def longitudinal_sound_speed(cs, G, rho, n_owned):
 
 
 @nb.njit(cache=True)
+def remove_strength_below(S, G, Y, rho, rho_limit, index):
+    """No shear below the EOS's cohesion limit (mie_gruneisen.cohesion_limit): S = 0, G = Y = 0
+    where rho < rho_limit, as remove_strength does for a melt."""
+    for k in range(index.size):
+        i = index[k]
+        if rho[i] < rho_limit:
+            G[i] = 0.0
+            Y[i] = 0.0
+            for c in range(S.shape[1]):
+                S[i, c] = 0.0
+
+
+@nb.njit(cache=True)
 def remove_strength(S, G, Y, phase, n_owned, liquid):
     """Melt removes strength: S = 0, G = Y = 0 where phase >= liquid."""
     for i in range(n_owned):

@@ -123,6 +123,18 @@ def parameters(deck: MieGruneisenDeck) -> np.ndarray:
     return params
 
 
+def cohesion_limit(params: np.ndarray) -> float:
+    """The density below which the expanded material has no cohesion: the spinodal of MG-2's cold
+    term, d/drho [mu exp(-beta z)] = 0, i.e. x^2/beta + x - 1 = 0 for x = rho/rho0 (0.854 rho0 at
+    beta = 5).  Below it the cold bulk modulus is negative, so no intact solid exists there and
+    the strength set treats the particle as a fluid (physics/strength/set.py).  0 for the linear
+    form (beta = 0): it has no spinodal."""
+    beta = params[BETA]
+    if beta <= 0.0:
+        return 0.0
+    return params[RHO0] * 0.5 * beta * (np.sqrt(1.0 + 4.0 / beta) - 1.0)
+
+
 @nb.njit(cache=True)
 def tensile_limited(p, p_min):
     """The pressure the material can carry: max(p, p_min) (p_min < 0 is minus the spall strength)."""

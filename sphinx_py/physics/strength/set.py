@@ -21,11 +21,20 @@ from __future__ import annotations
 import numpy as np
 
 from .. import stress_update as su
+from ..eos.registry import module_for as eos_module_for
 from ..fracture.set import FractureSet
 from .base import CHI, CV, T_REF
 from .registry import module_for
 
 SOLID, LIQUID, VAPOUR = 0, 1, 2
+
+
+def _cohesion_limit(material) -> float:
+    """The density below which the material's EOS has no cohesion (0: none): an expanded
+    Mie-Grüneisen solid past the spinodal of its damped cold term (eos/mie_gruneisen.py)."""
+    eos = eos_module_for(material.eos)
+    limit = getattr(eos, "cohesion_limit", None)
+    return 0.0 if limit is None else float(limit(eos.parameters(material.eos)))
 
 
 def _thermal_model(material):
@@ -46,6 +55,7 @@ class StrengthSet:
         self.geometry = plan.geometry
         self.xsph = plan.solid.xsph
         self.entries = []
+        self.cohesion_limits = {}
         self.single = len(plan.materials) == 1  # every particle is of the one material
         for mat_id, (name, material) in enumerate(plan.materials):
             section = getattr(material, "strength", None)
@@ -54,6 +64,11 @@ class StrengthSet:
             module = module_for(section)
             self.entries.append((mat_id, name, module, module.parameters(section),
                                  _thermal_model(material)))
+            # an expanded solid past its EOS's cohesion limit is a fluid: no G, Y, S.  Without
+            # this, a shocked particle that expands as a gas cools below its melt energy (the
+            # thermal phase sees no vapour dome) and keeps G: c_L = sqrt(4 G / 3 rho) reached
+            # 26 km/s at 0.02 rho0 in WS-12 and set the step (docs/impacts.md)
+            self.cohesion_limits[mat_id] = _cohesion_limit(material)
         self.fixed = plan.fixed
         # tensile limit, failure and damage (physics/fracture/), only when a material asks
         self.fracture = FractureSet(plan) if plan.fracture else None
@@ -95,6 +110,8 @@ class StrengthSet:
             if thermal is None:
                 melted = index[p.G[index] <= 0.0]
                 p.phase[melted] = LIQUID
+            if self.cohesion_limits[mat_id] > 0.0:   # after the phase: expansion is no melt
+                su.remove_strength_below(p.S, p.G, p.Y, p.rho, self.cohesion_limits[mat_id], index)
         su.remove_strength(p.S, p.G, p.Y, p.phase, n, LIQUID)
         su.von_mises_limit(p.S, p.G, p.Y, p.rho, n, False, p.eps_p, p.w_p)
         if self.fracture is not None:   # degraded P and S, before the ghost refresh
