@@ -187,3 +187,23 @@ def test_expansion_deck_errors():
     mech = params_of("al_6061_t6", gamma0=0.0)               # a mechanical law stays one
     assert mech[mg.GAMMA_GAS] == 0.0
     assert p_of(0.5 * mech[mg.RHO0], 1.0, mech) == p_of(0.5 * mech[mg.RHO0], 0.0, mech)
+
+
+def test_cohesion_limit_is_the_cold_spinodal():
+    """mie_gruneisen.cohesion_limit (below it the strength set removes G, Y, S) is where the damped
+    cold term's slope changes sign: 0.854 rho0 at beta = 5; the linear form has none."""
+    params = params_of("al_6061_t6")
+    rho_s = mg.cohesion_limit(params)
+    assert rho_s / params[mg.RHO0] == pytest.approx((-1 + math.sqrt(1.8)) / 0.4, rel=1e-12)
+    assert mg.cold_part(rho_s * (1 + 1e-6), params)[1] > 0 > mg.cold_part(rho_s * (1 - 1e-6), params)[1]
+    assert mg.cohesion_limit(params_of("al_6061_t6", expansion=LINEAR)) == 0.0
+
+
+def test_no_shear_below_the_cohesion_limit():
+    from sphinx_py.physics import stress_update as su
+    rho = np.array([2.7, 2.0, 0.05, 2.2])
+    G, Y = np.full(4, 0.27), np.full(4, 0.003)
+    S = np.ones((4, 3))
+    su.remove_strength_below(S, G, Y, rho, 2.3, np.array([0, 1, 2]))
+    assert list(G) == [0.27, 0.0, 0.0, 0.27] and list(Y) == [0.003, 0.0, 0.0, 0.003]
+    assert S[1].sum() == S[2].sum() == 0.0 and S[0].sum() == S[3].sum() == 3.0

@@ -77,8 +77,9 @@ Z_MAX = 1e100               # z = rho0/rho - 1 held below this: alpha z^2 stays 
 
 
 class ExpansionDeck(BaseModel):
-    """The expanded branch (rho < rho0, MG-2): defaults are Tillotson's a, alpha, beta common to
-    aluminium, iron and basalt (Melosh 1989 table AII.3; Benz & Asphaug 1999)."""
+    """The expanded branch rho < rho0 (MG-2), defaults Tillotson's a, alpha, beta of Al, Fe, basalt.
+
+    Melosh (1989) table AII.3; Benz & Asphaug (1999).  {alpha: 0, beta: 0}: the linear form."""
     model_config = ConfigDict(extra="forbid")
     gamma_gas: Optional[float] = Field(
         None, ge=0, description="Grüneisen parameter of the fully expanded state, p -> gamma_gas "
@@ -101,7 +102,7 @@ class MieGruneisenDeck(BaseModel):
         None, le=0, description="most negative pressure the material holds (minus the spall strength); "
         "stored for the fracture model, never applied by the EOS itself; default: no limit")
     expansion: ExpansionDeck = Field(
-        default_factory=ExpansionDeck, description="expanded states rho < rho0: the cold tension "
+        ExpansionDeck(), description="expanded states rho < rho0: the cold tension "
         "fades and Gamma rho falls to a gas value (Tillotson's expanded form); "
         "{alpha: 0, beta: 0}: the linear form p = rho0 c0^2 mu + Gamma0 rho0 e")
 
