@@ -340,7 +340,15 @@ def _make(NDIM, RZ, MODE, ART, FAST):
                 if ART:
                     for l in range(NDIM):
                         extra += fn * (R[i, k, l] + R[j, k, l]) * _pick(l, g0, g1, g2)
-                if RZ:
+                if RZ and k == 1 and (x[i, 0] < 0.0 or x[j, 0] < 0.0):
+                    # the axial force of an axis-ghost pair in the difference form
+                    # r_j T_j - r_i T_i, which the mirror pair (j, i') returns with the opposite
+                    # sign: axial momentum is exact (physics/axisymmetric.py, "Axial momentum")
+                    fa = wi_j * tj - ti + xi * extra
+                    fb = wj_i * ti - tj + xj * extra   # g is odd in (i, j): the same form
+                    work_i += wk * (ti + 0.5 * xi * extra)
+                    work_j += wk * (tj + 0.5 * xj * extra)
+                elif RZ:
                     fa = ti + wi_j * tj + xi * extra
                     fb = wj_i * ti + tj + xj * extra
                     work_i += wk * (ti + 0.5 * xi * extra)
