@@ -160,23 +160,35 @@ def test_compressed_branch_does_not_see_the_expansion_options():
                     == mg.pressure_sound_speed(ratio * rho0, e, linear))
 
 
-def test_peak_tension_and_decks_spall_strengths():
-    """The damped cold curve's tension peaks at the spinodal 1 + beta mu (rho0/rho)^2 = 0 (0.854
-    rho0 at beta = 5) at ~0.062 rho0 c0^2 (4.6 GPa for 6061-T6), beyond the decks' spall strengths
-    (0.28-0.6 GPa); there it differs from the linear curve by beta |mu| to first order: 4 % at
-    0.6 GPa in 6061-T6 (|mu| = 0.6 GPa / rho0 c0^2 = 8.1e-3)."""
-    params = params_of("al_6061_t6")
+def spinodal_ratio(alpha, beta):
+    """rho/rho0 where (beta + 2 alpha z) z (1 + z) = 1, by Newton on z (independent of the module)."""
+    z = 0.3
+    for _ in range(60):
+        g = (beta + 2 * alpha * z) * z * (1 + z) - 1
+        dg = 2 * alpha * z * (1 + z) + (beta + 2 * alpha * z) * (1 + 2 * z)
+        z -= g / dg
+    return 1 / (1 + z)
+
+
+@pytest.mark.parametrize("beta", [0.0, 5.0])
+def test_peak_tension_and_decks_spall_strengths(beta):
+    """The damped cold curve's tension peaks at the spinodal (beta + 2 alpha z) z (1 + z) = 1:
+    0.78 rho0 and 0.148 rho0 c0^2 (11 GPa for 6061-T6) at the defaults, beyond the decks' spall
+    strengths (0.28-0.6 GPa), where it is the linear curve to second order in strain (3e-4 at
+    0.6 GPa); Tillotson's beta = 5 softens it by beta |mu| there (4 %, |mu| = 8.1e-3)."""
+    params = params_of("al_6061_t6", expansion={"beta": beta})
     linear = params_of("al_6061_t6", expansion=LINEAR)
     rho0, k = params[mg.RHO0], params[mg.RHO0] * params[mg.C0] ** 2
-    rhos = rho0 * np.linspace(0.7, 1.0, 30001)
+    rhos = rho0 * np.linspace(0.6, 1.0, 40001)
     ps = np.array([p_of(r, 0.0, params) for r in rhos])
     i = np.argmin(ps)
-    assert rhos[i] / rho0 == pytest.approx((-1 + math.sqrt(1.8)) / 0.4, abs=1e-4)
-    assert -ps[i] / k == pytest.approx(0.0620, abs=5e-4)
+    assert rhos[i] / rho0 == pytest.approx(spinodal_ratio(5.0, beta), abs=2e-5)
+    if beta == 0.0:
+        assert -ps[i] / k == pytest.approx(0.1478, abs=5e-4)
     rho_spall = rho0 * (1 - 0.006 / k)                       # 0.6 GPa on the linear curve
     mu = rho_spall / rho0 - 1
     assert p_of(rho_spall, 0.0, params) / p_of(rho_spall, 0.0, linear) == pytest.approx(
-        1 + 5 * mu, abs=1e-3)
+        1 + beta * mu, abs=5e-4)
 
 
 def test_expansion_deck_errors():
@@ -189,12 +201,14 @@ def test_expansion_deck_errors():
     assert p_of(0.5 * mech[mg.RHO0], 1.0, mech) == p_of(0.5 * mech[mg.RHO0], 0.0, mech)
 
 
-def test_cohesion_limit_is_the_cold_spinodal():
+@pytest.mark.parametrize("expansion", [{}, {"beta": 5.0}, {"alpha": 0.0, "beta": 5.0}])
+def test_cohesion_limit_is_the_cold_spinodal(expansion):
     """mie_gruneisen.cohesion_limit (below it the strength set removes G, Y, S) is where the damped
-    cold term's slope changes sign: 0.854 rho0 at beta = 5; the linear form has none."""
-    params = params_of("al_6061_t6")
+    cold term's slope changes sign (0.78 rho0 at the defaults); the linear form has none."""
+    params = params_of("al_6061_t6", expansion=expansion)
     rho_s = mg.cohesion_limit(params)
-    assert rho_s / params[mg.RHO0] == pytest.approx((-1 + math.sqrt(1.8)) / 0.4, rel=1e-12)
+    ratio = spinodal_ratio(params[mg.ALPHA], params[mg.BETA])
+    assert rho_s / params[mg.RHO0] == pytest.approx(ratio, rel=1e-12)
     assert mg.cold_part(rho_s * (1 + 1e-6), params)[1] > 0 > mg.cold_part(rho_s * (1 - 1e-6), params)[1]
     assert mg.cohesion_limit(params_of("al_6061_t6", expansion=LINEAR)) == 0.0
 

@@ -156,11 +156,11 @@ def test_mie_gruneisen_hugoniot_singularity_is_capped(name):
 
 
 def test_mie_gruneisen_sound_speed_floor_in_deep_tension():
-    """Cold material stretched past the spinodal of the damped cold term (1 + beta mu (rho0/rho)^2
-    < 0, below 0.854 rho0 at beta = 5) is in tension with dp/drho < 0: c is the floor. The linear
-    form (alpha = beta = 0) stays in tension at any expansion and is floored there too."""
+    """Cold material stretched past the spinodal of the damped cold term (below 0.78 rho0 at the
+    defaults) is in tension with dp/drho < 0: c is the floor. The linear form (alpha = beta = 0)
+    stays in tension at any expansion and is floored there too."""
     params = mg_params("ofhc_copper")
-    for rho in (0.8 * 8.93, 0.6 * 8.93):
+    for rho in (0.7 * 8.93, 0.6 * 8.93):
         p, c = mg.pressure_sound_speed(rho, 0.0, params)
         assert math.isfinite(p) and p < 0
         assert c == pytest.approx(mg.CS_FLOOR_FRACTION * params[mg.C0])

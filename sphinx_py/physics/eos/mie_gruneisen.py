@@ -18,23 +18,29 @@ makes an expanded hot particle a gas with an effective Gamma = Gamma0 rho0/rho: 
 in tension). The expanded branch follows Tillotson's (Tillotson 1962, GA-3216; Melosh 1989,
 "Impact Cratering", app. II): with z = rho0/rho - 1 >= 0,
 
-    p = rho0 c0^2 mu exp(-beta z) + G(rho) e                                             (MG-2)
+    p = rho0 c0^2 mu exp(-beta z) w + G(rho) e                                           (MG-2)
     G(rho) = Gamma rho = Gamma0 rho0 w + Gamma_gas rho (1 - w),   w = exp(-alpha z^2)
 
-- the cold (elastic) term keeps its slope c0^2 at rho0 and fades with expansion; its tension
-  peaks where 1 + beta mu (rho0/rho)^2 = 0 (rho = 0.854 rho0, -0.062 rho0 c0^2 ~ -4.6 GPa for
-  aluminium at beta = 5), far beyond the spall strengths of the decks (0.28-0.6 GPa); at the
-  spall point the tension for a given strain is lower by the fraction beta |mu| (second order in
-  strain: 4 % at 0.6 GPa in aluminium, |mu| = 8e-3), the elastic wave speed c0 is unchanged;
-- the thermal coefficient G blends from Gamma0 rho0 (value and dG/drho = 0 at rho0, as the
-  compressed branch) to a gas Gamma_gas rho: p/(rho e) -> Gamma_gas as rho -> 0 (the vapour
-  state above gives ~2.3 GPa). This is Tillotson's expanded form with b = 0 and A mu damped
-  by exp(-beta z) alone; Tillotson's exp(-alpha z^2) on the cold term is not taken, so that the
-  cold slope at rho0 is c0^2 without it too.
-Defaults gamma_gas = 0.5, alpha = beta = 5: Tillotson's a, alpha, beta shared by aluminium, iron
-and basalt in Melosh (1989) table AII.3 and Benz & Asphaug (1999) (the library's
-`aluminium_tillotson`, `iron_tillotson`, `basalt`). `expansion: {alpha: 0, beta: 0}` gives the old
-linear form p = rho0 c0^2 mu + Gamma0 rho0 e bit for bit (pyKO's MGR form; spall_pyko_test9).
+This is Tillotson's hot expanded form a rho e + [b rho e/omega + A mu exp(-beta z)] exp(-alpha z^2)
+with A = rho0 c0^2, a = Gamma_gas and the b term replaced by the Grüneisen term Gamma0 rho0 e, so
+that at rho0 it is MG-1's (Gamma0 rho0 e, and dG/drho = 0).
+- The cold (elastic) term keeps its slope c0^2 at rho0 and fades with expansion. With beta = 0 it
+  is K mu (1 - alpha z^2 + ...): the linear form to second order in strain. Its tension peaks at
+  the spinodal (beta + 2 alpha z) z (1 + z) = 1: rho = 0.78 rho0, 0.148 rho0 c0^2 (11 GPa for
+  6061-T6). That lies far beyond the spall strengths of the decks (0.28-0.6 GPa). At 0.6 GPa the
+  cold curve is within 3e-4 of the linear one.
+- Tillotson's exp(-beta z) (beta = 5 for Al) is kept as an option, default beta = 0. It softens
+  the tension by beta |mu| and the tangent modulus by 2 beta |mu| (10 % at 1 % strain), twice what
+  a metal's B' = dK/dP ~ 4 s - 1 gives. In the steel bar of tests/test_fracture_bar.py it raised
+  the Grady-Kipp fragment counts from 17/31/62/102 to 22/42/80/174 (exponent 0.78 -> 0.87).
+  Tillotson applies it only to hot expanded states, whose cold term is negligible anyway.
+- The thermal coefficient G blends from Gamma0 rho0 (value and dG/drho = 0 at rho0, as the
+  compressed branch) to a gas Gamma_gas rho: p/(rho e) -> Gamma_gas as rho -> 0. The vapour state
+  above gives 2.3 GPa.
+Defaults gamma_gas = 0.5, alpha = 5: Tillotson's a and alpha, which aluminium, iron and basalt
+share in Melosh (1989) table AII.3 and Benz & Asphaug (1999) (the library's `aluminium_tillotson`,
+`iron_tillotson`, `basalt`). `expansion: {alpha: 0, beta: 0}` gives the old linear form
+p = rho0 c0^2 mu + Gamma0 rho0 e bit for bit (pyKO's MGR form; spall_pyko_test9).
 At mu = 0 both branches give p = Gamma0 rho0 e and dp/drho|e = c0^2, dp/de = Gamma0 rho0,
 so pressure and bulk sound speed are continuous (C1) across the branch point for every e.
 
@@ -72,22 +78,24 @@ N_PARAMS = 10
 HUGONIOT_MARGIN = 0.05      # eta_max = (1 - margin)/s: 1 - s eta never drops below 0.05
 CS_FLOOR_FRACTION = 0.01    # c >= 0.01 c0
 GAMMA_GAS_DEFAULT = 0.5     # Tillotson a of Al, Fe, basalt (Melosh 1989 table AII.3)
-Z_MAX = 1e100               # z = rho0/rho - 1 held below this: alpha z^2 stays finite (0 * inf
+Z_MAX = 1e90                # z = rho0/rho - 1 held below this: alpha z^2 stays finite (0 * inf
                             # is NaN at alpha = 0); w and D are 0 (or 1 at alpha, beta = 0) there
 
 
 class ExpansionDeck(BaseModel):
-    """The expanded branch rho < rho0 (MG-2), defaults Tillotson's a, alpha, beta of Al, Fe, basalt.
+    """The expanded branch rho < rho0 (MG-2), defaults Tillotson's a and alpha of Al, Fe, basalt.
 
     Melosh (1989) table AII.3; Benz & Asphaug (1999).  {alpha: 0, beta: 0}: the linear form."""
     model_config = ConfigDict(extra="forbid")
     gamma_gas: Optional[float] = Field(
         None, ge=0, description="Grüneisen parameter of the fully expanded state, p -> gamma_gas "
         "rho e as rho -> 0 (Tillotson a); default 0.5, or 0 when gamma0 = 0 (a mechanical law stays one)")
-    alpha: float = Field(5.0, ge=0, description="decay of Gamma0 rho0 towards gamma_gas rho, "
-                         "exp(-alpha (rho0/rho - 1)^2) (Tillotson alpha); 0 keeps Gamma rho = Gamma0 rho0")
-    beta: float = Field(5.0, ge=0, description="decay of the cold tension rho0 c0^2 mu, "
-                        "exp(-beta (rho0/rho - 1)) (Tillotson beta); 0 keeps it linear")
+    alpha: float = Field(5.0, ge=0, description="decay exp(-alpha (rho0/rho - 1)^2) of Gamma0 rho0 "
+                         "towards gamma_gas rho and of the cold tension rho0 c0^2 mu (Tillotson alpha); "
+                         "0 with beta 0: the linear form")
+    beta: float = Field(0.0, ge=0, description="extra decay of the cold tension, "
+                        "exp(-beta (rho0/rho - 1)) (Tillotson's beta, 5 for Al); 0: only exp(-alpha z^2), "
+                        "the linear form to second order in strain")
 
 
 class MieGruneisenDeck(BaseModel):
@@ -126,14 +134,23 @@ def parameters(deck: MieGruneisenDeck) -> np.ndarray:
 
 def cohesion_limit(params: np.ndarray) -> float:
     """The density below which the expanded material has no cohesion: the spinodal of MG-2's cold
-    term, d/drho [mu exp(-beta z)] = 0, i.e. x^2/beta + x - 1 = 0 for x = rho/rho0 (0.854 rho0 at
-    beta = 5).  Below it the cold bulk modulus is negative, so no intact solid exists there and
-    the strength set treats the particle as a fluid (physics/strength/set.py).  0 for the linear
-    form (beta = 0): it has no spinodal."""
-    beta = params[BETA]
-    if beta <= 0.0:
+    term, where d/drho [mu exp(-beta z - alpha z^2)] = 0, i.e. (beta + 2 alpha z) z (1 + z) = 1
+    (0.78 rho0 at the defaults).  Below it the cold bulk modulus is negative, so no intact solid
+    exists there and the strength set treats the particle as a fluid (physics/strength/set.py).
+    0 for the linear form (alpha = beta = 0): it has no spinodal."""
+    alpha, beta = params[ALPHA], params[BETA]
+    if alpha <= 0.0 and beta <= 0.0:
         return 0.0
-    return params[RHO0] * 0.5 * beta * (np.sqrt(1.0 + 4.0 / beta) - 1.0)
+    lo, hi = 0.0, 1.0
+    while (beta + 2.0 * alpha * hi) * hi * (1.0 + hi) < 1.0:
+        hi *= 2.0
+    for _ in range(200):                  # bisection: the left side grows monotonically in z
+        mid = 0.5 * (lo + hi)
+        if (beta + 2.0 * alpha * mid) * mid * (1.0 + mid) < 1.0:
+            lo = mid
+        else:
+            hi = mid
+    return params[RHO0] / (1.0 + 0.5 * (lo + hi))
 
 
 @nb.njit(cache=True)
@@ -186,15 +203,15 @@ def _expanded(rho, params):
     z = min(q - 1.0, Z_MAX)
     q = z + 1.0
     mu = rho / rho0 - 1.0
-    damp = np.exp(-params[BETA] * z)                       # cold tension fades: exp(-beta z)
+    w = np.exp(-params[ALPHA] * z * z)                     # Tillotson's exp(-alpha z^2)
+    damp = np.exp(-params[BETA] * z) * w                   # the cold tension fades with it
     f = rho0 * c0 * c0 * mu * damp
-    # d/drho [mu exp(-beta z)] = exp(-beta z) (1/rho0 + beta mu rho0/rho^2)
-    df = c0 * c0 * damp * (1.0 + params[BETA] * mu * q * q)
-    w = np.exp(-params[ALPHA] * z * z)                     # Gamma0 rho0 -> Gamma_gas rho
+    # d/drho [mu exp(-beta z - alpha z^2)] = exp(..) (1/rho0 + (beta + 2 alpha z) mu rho0/rho^2)
+    df = c0 * c0 * damp * (1.0 + (params[BETA] + 2.0 * params[ALPHA] * z) * mu * q * q)
     k = params[GAMMA0] * rho0
     g_gas = params[GAMMA_GAS]
     g = k * w + g_gas * rho * (1.0 - w)
-    # dw/drho = 2 alpha z w rho0/rho^2; written as (2 alpha z w q)/rho so that alpha = 0 gives 0
+    # dw/drho = 2 alpha z w rho0/rho^2, written (2 alpha z w q)/rho: alpha = 0 gives exactly 0
     dg = g_gas * (1.0 - w) + (k - g_gas * rho) * (2.0 * params[ALPHA] * z * w * q) / rho
     return f, df, g, dg
 
