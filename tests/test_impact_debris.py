@@ -278,13 +278,16 @@ def test_low_resolution_bumper_conserves(low_res_bumper):
 # 6.75 km/s, with the bumper's material.  The sheet's free surface should fly at the 1D value
 # below; SPH overshoots it while the sheet is only a few particles thick (an SPH shock is
 # several smoothing lengths wide, wider than the sheet) and converges from above as the layers
-# across the sheet increase (docs/impacts.md "What sets the front").
+# across the sheet increase (docs/impacts.md "What sets the front").  The EOS is the bumper decks'
+# linear expanded branch (expansion alpha = beta = 0, as free_surface_velocity_1d assumes): the
+# default's fade to a gas has no p = 0 on the release (the melt expands to vacuum), so no finite
+# free-surface velocity to converge to.
 ONE_D = """
 run: {{end_time: 0.3 us, snapshot_every: 0.3 us, progress: 'off', output_dir: '{out}'}}
 domain: {{ndim: 1}}
 materials:
   al: {{library: al_6061_t6, strength: {{type: elastic_plastic}},
-        fracture: {{model: spall, mode: fail}}}}
+        fracture: {{model: spall, mode: fail}}, eos: {{expansion: {{alpha: 0, beta: 0}}}}}}
 bodies:
   - {{name: flyer, material: al, lattice: {{spacing: {dx} cm}}, density: 2.703 g/cm^3,
      velocity: [6.75 km/s], specific_energy: 0 J/kg,
