@@ -218,6 +218,9 @@ def test_no_shear_below_the_cohesion_limit():
     rho = np.array([2.7, 2.0, 0.05, 2.2])
     G, Y = np.full(4, 0.27), np.full(4, 0.003)
     S = np.ones((4, 3))
-    su.remove_strength_below(S, G, Y, rho, 2.3, np.array([0, 1, 2]))
+    damage = np.zeros(4)
+    su.remove_strength_below(S, G, Y, rho, 2.3, np.array([0, 1, 2]), damage)
     assert list(G) == [0.27, 0.0, 0.0, 0.27] and list(Y) == [0.003, 0.0, 0.0, 0.003]
     assert S[1].sum() == S[2].sum() == 0.0 and S[0].sum() == S[3].sum() == 3.0
+    assert list(damage) == [0.0, 1.0, 1.0, 0.0]                 # separated: failed
+    su.remove_strength_below(S, G, Y, rho, 2.3, np.array([3]), np.zeros(0))   # no damage field

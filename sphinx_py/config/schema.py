@@ -260,6 +260,11 @@ class IntegratorDeck(Section):
         "a step below this fraction of the largest step of the run so far (kept across "
         "restarts) stops the run (exit 3), naming the particle that set it and its criterion: "
         "a hundredfold collapse is a runaway particle, not the flow; null: no check"))
+    vacuum_density_ratio: Optional[float] = Field(1e-4, gt=0, lt=1, description=(
+        "a particle below this fraction of its material's EOS rho0 is near-vacuum: its density "
+        "rate does not limit the step (its Courant and force limits still do); its continuity "
+        "density is advanced exactly (exp) and its pressure is ~0 (docs/impacts.md, WS-12); "
+        "null: every particle's density rate limits"))
     energy_tolerance: Optional[float] = Field(1e-2, gt=0, description=(
         "the run stops (exit 3) when the total energy (kinetic + internal) has drifted by more "
         "than this fraction of its initial value, naming the particles that carry the most "

@@ -7,6 +7,7 @@ docs/extremes.md 'Hull contact')."""
 from __future__ import annotations
 
 import math
+from typing import Optional
 
 import numba as nb
 import numpy as np
@@ -59,11 +60,37 @@ def time_step_limits(h, cs, mu_max, a, rho, drho, n_owned, cfl, alpha, beta, for
     return dt, row, criterion
 
 
-def local_time_step(particles, integrator, viscosity):
+@nb.njit(cache=True)
+def rates_off_vacuum(rho, drho, mat, rho_vacuum, n_owned):
+    """drho with the near-vacuum particles' rates (rho < rho_vacuum[mat]) set to 0: the density
+    rates that limit the step.  A particle at ~1e-5 rho0 whose neighbours have flown apart
+    (h held at its cap) sees them by volumes m_j/rho_j far larger than its kernel's, so its
+    relative rate runs away (WS-12 at 10.8 us: 2.5e-5 g/cm^3, the step 1/100 of its largest)
+    while its pressure, ~gamma_gas rho e, moves nothing; the exp update keeps its rho > 0."""
+    out = drho[:n_owned].copy()
+    for i in range(n_owned):
+        if rho[i] < rho_vacuum[mat[i]]:
+            out[i] = 0.0
+    return out
+
+
+def vacuum_densities(plan) -> Optional[np.ndarray]:
+    """Per material, the density below which a particle is near-vacuum for the step (0 for
+    materials without an EOS rho0, e.g. gases); None when the deck sets no ratio."""
+    ratio = plan.integrator.vacuum_density_ratio
+    if ratio is None:
+        return None
+    rho0 = [getattr(material.eos, "rho0", None) for _, material in plan.materials]
+    return np.array([0.0 if r is None else ratio * r for r in rho0], np.float64)
+
+
+def local_time_step(particles, integrator, viscosity, rho_vacuum=None):
     """This rank's (dt, row, criterion) of time_step_limits for the deck's integrator and
-    viscosity sections."""
+    viscosity sections (near-vacuum density rates off when rho_vacuum is given)."""
     p = particles
-    return time_step_limits(p.h, p.cs, p.mu_max, p.a, p.rho, p.drho, p.n_owned,
+    drho = p.drho if rho_vacuum is None else rates_off_vacuum(p.rho, p.drho, p.mat, rho_vacuum,
+                                                              p.n_owned)
+    return time_step_limits(p.h, p.cs, p.mu_max, p.a, p.rho, drho, p.n_owned,
                             integrator.cfl, viscosity.alpha, viscosity.beta,
                             integrator.force_factor)
 
@@ -74,13 +101,14 @@ class TimeStepControl:
         self.integrator = plan.integrator
         self.viscosity = plan.viscosity
         self.material_names = list(plan.material_names)
+        self.rho_vacuum = vacuum_densities(plan)
         self.comm = comm
         self.previous = plan.integrator.dt_initial
         self.largest = 0.0   # the largest step of the run so far (checkpointed by driver.py)
 
     def next(self, particles, time_left: float) -> float:
         cfg = self.integrator
-        local, row, criterion = local_time_step(particles, cfg, self.viscosity)
+        local, row, criterion = local_time_step(particles, cfg, self.viscosity, self.rho_vacuum)
         dt = self.comm.min(local)
         if self.previous is not None:
             dt = min(dt, cfg.dt_growth * self.previous)

@@ -160,12 +160,16 @@ def longitudinal_sound_speed(cs, G, rho, n_owned):
 
 
 @nb.njit(cache=True)
-def remove_strength_below(S, G, Y, rho, rho_limit, index):
+def remove_strength_below(S, G, Y, rho, rho_limit, index, damage):
     """No shear below the EOS's cohesion limit (mie_gruneisen.cohesion_limit): S = 0, G = Y = 0
-    where rho < rho_limit, as remove_strength does for a melt."""
+    where rho < rho_limit, as remove_strength does for a melt; the particle has separated, so it
+    is failed too (damage = 1) when the material has a damage field (damage.size > 0)."""
+    failing = damage.size > 0
     for k in range(index.size):
         i = index[k]
         if rho[i] < rho_limit:
+            if failing:
+                damage[i] = 1.0
             G[i] = 0.0
             Y[i] = 0.0
             for c in range(S.shape[1]):

@@ -72,6 +72,9 @@ class StrengthSet:
         self.fixed = plan.fixed
         # tensile limit, failure and damage (physics/fracture/), only when a material asks
         self.fracture = FractureSet(plan) if plan.fracture else None
+        # a material expanded past its cohesion limit has separated: failed, if it can fail
+        self.failure = self.fracture is not None and self.fracture.failure
+        self._no_damage = np.zeros(0)
         self._scratch = np.zeros(0)
         # materials whose rate term reads the plastic, not the total, strain rate (Johnson &
         # Cook 1983 eq. 1: the equivalent plastic strain rate): eps_rate is then, after each
@@ -111,7 +114,8 @@ class StrengthSet:
                 melted = index[p.G[index] <= 0.0]
                 p.phase[melted] = LIQUID
             if self.cohesion_limits[mat_id] > 0.0:   # after the phase: expansion is no melt
-                su.remove_strength_below(p.S, p.G, p.Y, p.rho, self.cohesion_limits[mat_id], index)
+                su.remove_strength_below(p.S, p.G, p.Y, p.rho, self.cohesion_limits[mat_id], index,
+                                         p.damage if self.failure else self._no_damage)
         su.remove_strength(p.S, p.G, p.Y, p.phase, n, LIQUID)
         su.von_mises_limit(p.S, p.G, p.Y, p.rho, n, False, p.eps_p, p.w_p)
         if self.fracture is not None:   # degraded P and S, before the ghost refresh
