@@ -2,7 +2,10 @@
 in deterministic mode gives the same debris numbers on 1 and 2 ranks (the same state bitwise,
 docs/parallel.md; the cross-rank catalogue sums are added in another order, so to round-off),
 and the live picture is drawn from the gathered subsample of both ranks; and each impact deck at
-low resolution checkpointed on 2 ranks and resumed on 1 ends in the same state to the bit."""
+low resolution run on 3 ranks (oversubscribed on a 2-core machine, as in
+tests/test_division_ranks.py), checkpointed and resumed on 2 and on 1, ends in the state of the
+uninterrupted 1-rank run to the bit (issue 16: each deck on 1, 2 and 3 ranks, restarts across
+rank counts)."""
 
 import numpy as np
 import pytest
@@ -64,27 +67,44 @@ LOW_DECKS = {
 }
 
 
+def settings(out, options):
+    return [*options, f"run.output_dir={out}", "run.progress=off", "parallel.deterministic=true",
+            "run.max_steps=16"]
+
+
 def sphinx(deck, out, ranks, options, *args):
-    settings = []
-    for item in [*options, f"run.output_dir={out}", "run.progress=off",
-                 "parallel.deterministic=true", "run.max_steps=16"]:
-        settings += ["-P", item]
-    return run_sphinx(REPO / "decks" / f"{deck}.yaml", [*args, *settings], ranks)
+    items = []
+    for item in settings(out, options):
+        items += ["-P", item]
+    return run_sphinx(REPO / "decks" / f"{deck}.yaml", [*args, *items], ranks)
+
+
+def assert_same_state(a, b):
+    assert np.array_equal(a["id"], b["id"])
+    for name in ("x", "v", "rho", "u", "h", "S", "damage", "phase", "fragment_id"):
+        if name in a:
+            assert np.array_equal(a[name], b[name]), name
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("deck", sorted(LOW_DECKS))
-def test_deck_on_two_ranks_restarts_on_one(tmp_path, deck):
+def test_deck_on_one_two_and_three_ranks_and_restarts_across_them(tmp_path, deck):
+    """The same 16 steps on 1 rank (in this process), on 3 ranks with a checkpoint at step 8,
+    and from that checkpoint on 2 ranks and on 1 (in this process): one state to the bit.  Two
+    launches per deck (the in-process runs cost no start-up), through the first contact."""
     options = LOW_DECKS[deck]
-    whole, split = tmp_path / "two", tmp_path / "resumed"
-    sphinx(deck, whole, 2, options, "-P", "checkpoint.every_steps=8")
-    checkpoint = whole / "checkpoints" / "chk_00000008.h5"
+    path = REPO / "decks" / f"{deck}.yaml"
+    one, three = tmp_path / "one", tmp_path / "three"
+    on_two, on_one = tmp_path / "three_then_two", tmp_path / "three_then_one"
+    run(load_deck(path, settings(one, options)), Communicator.serial())
+    sphinx(deck, three, 3, options, "-P", "checkpoint.every_steps=8")
+    checkpoint = three / "checkpoints" / "chk_00000008.h5"
     assert checkpoint.exists()
-    done = sphinx(deck, split, 1, options, "--restart", str(checkpoint))
+    done = sphinx(deck, on_two, 2, options, "--restart", str(checkpoint))
     assert "restarting from" in done.stdout
-    a, b = final_state(whole), final_state(split)
-    assert np.array_equal(a["id"], b["id"])
-    assert float(np.max(a["rho"])) > 2.703 * 1.01      # the first contact has compressed
-    for name in ("x", "v", "rho", "u", "h", "S", "damage", "phase", "fragment_id"):
-        if name in a:
-            assert np.array_equal(a[name], b[name]), name
+    run(load_deck(path, settings(on_one, options)), Communicator.serial(),
+        restart=str(checkpoint))
+    reference = final_state(one)
+    assert float(np.max(reference["rho"])) > 2.703 * 1.01   # the first contact has compressed
+    for other in (three, on_two, on_one):
+        assert_same_state(reference, final_state(other))
