@@ -22,15 +22,20 @@ output:
 domain:
   ndim: 2
   geometry: axisymmetric
+# Density floors at 1e-4 rho0 (= integrator.vacuum_density_ratio): a spray particle whose
+# neighbours have flown apart (h at its cap) weighs them by volumes m_j/rho_j far larger than its
+# kernel's, and its continuity density runs away to 0 (docs/impacts.md, "Near-vacuum particles").
 materials:
   al6061:
     library: al_6061_t6
     strength: {type: elastic_plastic}
     fracture: {model: spall, mode: fail}
+    floors: {density: 2.703e-4 g/cm^3}
   al2219:
     library: al_2219_t87
     strength: {type: elastic_plastic}
     fracture: {model: spall, mode: fail}
+    floors: {density: 2.84e-4 g/cm^3}
 bodies:
   - name: projectile
     material: al6061

@@ -62,14 +62,14 @@ def time_step_limits(h, cs, mu_max, a, rho, drho, n_owned, cfl, alpha, beta, for
 
 @nb.njit(cache=True)
 def rates_off_vacuum(rho, drho, mat, rho_vacuum, n_owned):
-    """drho with the near-vacuum particles' rates (rho < rho_vacuum[mat]) set to 0: the density
+    """drho with the near-vacuum particles' rates (rho <= rho_vacuum[mat]) set to 0: the density
     rates that limit the step.  A particle at ~1e-5 rho0 whose neighbours have flown apart
     (h held at its cap) sees them by volumes m_j/rho_j far larger than its kernel's, so its
     relative rate runs away (WS-12 at 10.8 us: 2.5e-5 g/cm^3, the step 1/100 of its largest)
     while its pressure, ~gamma_gas rho e, moves nothing; the exp update keeps its rho > 0."""
     out = drho[:n_owned].copy()
     for i in range(n_owned):
-        if rho[i] < rho_vacuum[mat[i]]:
+        if rho[i] <= rho_vacuum[mat[i]]:   # at or below: a density floor there counts
             out[i] = 0.0
     return out
 
