@@ -26,7 +26,9 @@ from .io.run_summary import write as write_run_summary
 from .parallel.decompose import Decomposition
 from .parallel.division_ids import DaughterIds
 from .parallel.halo import HaloExchange
+from .parallel.migrate import morton_order
 from .parallel.ordering import DeterministicPairOrder
+from .parallel.packing import take_rows
 from .parallel.stop import StopRequest
 from .particles import Particles
 from .physics.strength.set import StrengthSet
@@ -40,7 +42,7 @@ from .physics.division.divide import DivisionPass
 from .errors import SceneError
 from .scene.build import build_bodies, check_not_empty, deposition_mask
 from .scene.checks import check_scene
-from .memory import check_fits
+from .memory import check_fits, return_large_blocks
 
 
 @dataclass
@@ -90,7 +92,13 @@ def build_particles(deck, comm, decomposition=None,
         arrays["pressure"][inside] = np.nan  # keep the deposit when u is matched to pressure
     check_scene(deck, arrays, counts, comm)  # overlaps, walls, deposits (scene/checks.py)
     if decomposition is not None:
-        arrays = decomposition.set_up(arrays)
+        arrays = decomposition.set_up(arrays)   # migrated to their owners, then Z-ordered
+    elif len(arrays["x"]) > 1:
+        # rows along the Z-curve on one rank too (parallel/migrate.py): in lattice order a
+        # particle's partners along the last axis are a whole layer of rows away, and the
+        # cost per particle-step grew with N as the fields outgrew the caches (issue 17)
+        order = morton_order(arrays["x"])
+        arrays = {name: take_rows(column, order) for name, column in arrays.items()}
     particles = Particles(plan.ndim, plan.fields, len(arrays["id"]))
     particles.set_owned(arrays)
     return particles, arrays["pressure"]
@@ -149,6 +157,7 @@ def set_up(deck, comm, resume: Resume | None = None, plan: Plan | None = None) -
     plan (plan.py) is built once, by the run or here, and every stage takes it (or its own
     deck section)."""
     plan, timers = plan or build_plan(deck), Timers()
+    return_large_blocks()   # a step's scratch arrays go back to the system (memory.py)
     decomposition = new_decomposition(deck, comm, timers, resume) if comm.size > 1 else None
     if resume is None:
         particles, initial_pressure = build_particles(deck, comm, decomposition, plan)

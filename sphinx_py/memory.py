@@ -7,6 +7,8 @@ of dying in numpy with an ArrayMemoryError, or swapping, half-way through buildi
 """
 from __future__ import annotations
 
+import ctypes
+import ctypes.util
 import math
 import socket
 from pathlib import Path
@@ -19,6 +21,31 @@ from .scene.regions import registry as regions
 # the pair list stores half of them.
 _SUPPORT_VOLUME = {1: 2.0, 2: math.pi, 3: 4.0 / 3.0 * math.pi}
 GiB = 2.0 ** 30
+# Blocks of at least this size are mapped by themselves (glibc's M_MMAP_THRESHOLD, below).
+LARGE_BLOCK = 2 ** 20
+_M_MMAP_THRESHOLD = -3   # glibc malloc.h
+
+
+def return_large_blocks() -> bool:
+    """Have the C allocator give every block of LARGE_BLOCK bytes or more back to the system
+    when it is freed (glibc only; True if set).
+
+    A step allocates and frees scratch arrays of a few to a few tens of bytes per row (the
+    force pass's stress tensors, the pair search's sorted copies, the mirror transforms).  By
+    default glibc raises its mmap threshold to the size of each large block freed, up to 32
+    MiB, so from the first step on these arrays come from the heap, whose freed pages stay
+    resident between the allocations of different sizes: measured on the 3D Taylor rod at 1e5
+    to 3e5 particles, 140 B per particle more peak RSS than with the threshold fixed (issue 17,
+    docs/performance.md).  A fixed threshold also leaves the unused capacity of the particle
+    and pair buffers (np.zeros, np.empty) unmapped until it is written.  Cost: the kernel
+    zero-fills the pages of each fresh scratch array, within the noise of a step."""
+    name = ctypes.util.find_library("c")
+    try:
+        libc = ctypes.CDLL(name) if name else None
+        mallopt = getattr(libc, "mallopt", None)
+    except OSError:
+        return False
+    return bool(mallopt is not None and mallopt(_M_MMAP_THRESHOLD, LARGE_BLOCK) == 1)
 
 
 def bytes_per_particle(plan) -> tuple[int, float]:

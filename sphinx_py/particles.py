@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .fields import TENSOR_AXES, TENSOR_COMPONENTS, FieldSpec, components, names_with
+from .fields import GHOST, TENSOR_AXES, TENSOR_COMPONENTS, FieldSpec, components, names_with
 
 # The field declarations live with the packages that use them (sphinx_py/fields.py,
 # physics/packages.py); a scene's fields are its plan's (plan.py).
@@ -51,8 +51,12 @@ class Particles:
         for name, spec in self.spec.items():
             fresh = np.zeros(self._shape(name, capacity), dtype=spec.dtype)
             if name in self._buffers:
-                fresh[:self.n] = self._buffers[name][:self.n]
-            self._buffers[name] = fresh
+                # the ghost rows placed so far are kept only where a ghost carries the field:
+                # the others (rates, half steps, owned bookkeeping) are never read on a ghost,
+                # and rows never written stay unmapped (memory.return_large_blocks)
+                keep = self.n if spec.has(GHOST) else self.n_owned
+                fresh[:keep] = self._buffers[name][:keep]
+            self._buffers[name] = fresh   # the old buffer goes now, one field at a time
         self._capacity = capacity
 
     def set_ghost_count(self, n_ghost: int) -> None:

@@ -72,20 +72,22 @@ class MirrorGhosts:
 
     def build(self, x_base: np.ndarray, reach: float) -> int:
         """Find the ghosts of the rows placed so far (owned and halo); returns their number."""
-        n_base = len(x_base)
-        origin = np.arange(n_base)
-        sign = np.ones((n_base, self.ndim))
-        offset = np.zeros((n_base, self.ndim))
+        origin = np.zeros(0, np.int64)
+        sign = np.ones((0, self.ndim))
+        offset = np.zeros((0, self.ndim))
         for wall in self.walls:
+            # each wall images the base rows (whose transform is the identity: no arrays of
+            # it, most rows are far from every wall), then the ghosts of the walls before it
+            near_base = np.flatnonzero(np.abs(x_base[:, wall.axis] - wall.position) < reach)
             x_axis = sign[:, wall.axis] * x_base[origin, wall.axis] + offset[:, wall.axis]
             near = np.abs(x_axis - wall.position) < reach
-            new_sign = sign[near].copy()
-            new_offset = offset[near].copy()
+            new_sign = np.concatenate([np.ones((len(near_base), self.ndim)), sign[near]])
+            new_offset = np.concatenate([np.zeros((len(near_base), self.ndim)), offset[near]])
             reflect(new_sign, new_offset, wall)
-            origin = np.concatenate([origin, origin[near]])
+            origin = np.concatenate([origin, near_base, origin[near]])
             sign = np.concatenate([sign, new_sign])
             offset = np.concatenate([offset, new_offset])
-        self.origin, self.sign, self.offset = origin[n_base:], sign[n_base:], offset[n_base:]
+        self.origin, self.sign, self.offset = origin, sign, offset
         return len(self.origin)
 
     def place(self, particles, start: int) -> None:

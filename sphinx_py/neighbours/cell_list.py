@@ -14,6 +14,12 @@ import numba as nb
 import numpy as np
 
 
+@nb.njit(cache=True, inline="always")
+def _cell(x, lower, side, dims):
+    """Cell index of one coordinate along one axis (the last cell takes the upper edge)."""
+    return min(int((x - lower) / side), dims - 1)
+
+
 @nb.njit(cache=True)
 def _fill_pairs(x, h, n_owned, support, side, common_reach, max_cells, pair_i, pair_j):
     n, ndim = x.shape
@@ -49,15 +55,12 @@ def _fill_pairs(x, h, n_owned, support, side, common_reach, max_cells, pair_i, p
     for k in range(ndim):
         dims[k] = int((upper[k] - lower[k]) / side) + 1
         total *= dims[k]
-    coords = np.empty((n, ndim), np.int64)
     keys = np.empty(n, np.int64)
     counts = np.zeros(total + 1, np.int64)
     for i in range(n):
         key = 0
         for k in range(ndim - 1, -1, -1):
-            c = min(int((x[i, k] - lower[k]) / side), dims[k] - 1)
-            coords[i, k] = c
-            key = key * dims[k] + c
+            key = key * dims[k] + _cell(x[i, k], lower[k], side, dims[k])
         keys[i] = key
         counts[key + 1] += 1
     for c in range(total):
@@ -72,20 +75,29 @@ def _fill_pairs(x, h, n_owned, support, side, common_reach, max_cells, pair_i, p
     xs = np.empty((n, ndim))
     reach = np.empty(n)
     owned = np.empty(n, np.bool_)
-    cs = np.empty((n, ndim), np.int64)
+    slot = keys   # the keys are done with: reused as each row's place in cell order
     for s in range(n):
         i = order[s]
+        slot[i] = s
         reach[s] = support * h[i]
         owned[s] = i < n_owned
         for k in range(ndim):
             xs[s, k] = x[i, k]
-            cs[s, k] = coords[i, k]
     low = np.empty(ndim, np.int64)
     high = np.empty(ndim, np.int64)
     cell = np.empty(ndim, np.int64)
+    cs = np.empty(ndim, np.int64)
     count = 0
-    for s in range(n):
+    # Particles are visited in row order, not cell order: a particle's pairs come out together
+    # and in row order, so that when the rows follow a space-filling curve (driver.py,
+    # parallel/migrate.py) the pair passes sweep memory nearly in sequence, i and j alike.
+    # Which pairs each particle takes depends on its cell-order index s only, not on when it is
+    # visited, so the pair set is the same as in a cell-order sweep.
+    for here in range(n):
+        s = slot[here]
         reach_s = reach[s]
+        for k in range(ndim):   # s's cell, by the arithmetic of its key above
+            cs[k] = _cell(xs[s, k], lower[k], side, dims[k])
         # Particles within the common reach look only forward (cell-sorted order): each pair of
         # two such particles is then tested once.  A particle with a larger reach searches all
         # around and takes every pair it is part of (with another large one, the larger reach
@@ -96,11 +108,11 @@ def _fill_pairs(x, h, n_owned, support, side, common_reach, max_cells, pair_i, p
             span += 1
         own_row = 0
         for k in range(ndim):
-            low[k] = max(cs[s, k] - span, 0)
-            high[k] = min(cs[s, k] + span, dims[k] - 1)
+            low[k] = max(cs[k] - span, 0)
+            high[k] = min(cs[k] + span, dims[k] - 1)
             cell[k] = low[k]
         for k in range(ndim - 1, 0, -1):
-            own_row = own_row * dims[k] + cs[s, k]
+            own_row = own_row * dims[k] + cs[k]
         # Cells along axis 0 are consecutive keys, so each row of the search box is one
         # contiguous run of cell-sorted particles; the odometer walks the other axes in key order.
         while True:
@@ -128,7 +140,7 @@ def _fill_pairs(x, h, n_owned, support, side, common_reach, max_cells, pair_i, p
                 if r2 >= limit * limit:
                     continue
                 if count < capacity:
-                    pair_i[count] = order[s]
+                    pair_i[count] = here
                     pair_j[count] = order[t]
                 count += 1
             k = 1
@@ -193,9 +205,10 @@ class PairList:
             self.pair_i = np.empty(int(1.2 * count) + 64, PAIR_INDEX)
             self.pair_j = np.empty_like(self.pair_i)
         self.count = count
-        # what _fill_pairs allocates: per row three (n, ndim) int/float arrays, keys, order,
-        # reach (8 B each) and the owned flag; per grid cell the counts and starts
-        self.temporary_bytes = len(h) * (24 * ndim + 25) + 16 * cells
+        # what _fill_pairs allocates: per row the positions in cell order, keys (reused as
+        # the rows' places), order, reach (8 B each) and the owned flag; per grid cell the
+        # counts and starts
+        self.temporary_bytes = len(h) * (8 * ndim + 25) + 16 * cells
         return self.pair_i[:count], self.pair_j[:count]
 
 
