@@ -161,13 +161,28 @@ def _products(ndim, p0, p1, p2):
 @nb.njit(cache=True, fastmath=FASTMATH)
 def stress_over_density(S, p, rho, ndim, density_product, T):
     """T_i = (S_i - P_i I)/rho_i^2, or /rho_i in the density-product form (then /rho_j per pair),
-    of every row, as a full ndim x ndim tensor."""
+    of every row, by its symmetric components (layout.symmetric_component's order: 6 numbers
+    in 3D rather than 9, a quarter less of the force pass's largest scratch array, issue 17)."""
     for i in range(rho.size):
         inv_rho2 = 1.0 / rho[i] if density_product else 1.0 / (rho[i] * rho[i])
         for k in range(ndim):
-            for l in range(ndim):
-                T[i, k, l] = deviator_component(S, i, k, l, ndim) * inv_rho2
-            T[i, k, k] -= p[i] * inv_rho2
+            for l in range(k, ndim):
+                T[i, _symmetric_slot(k, l, ndim)] = deviator_component(S, i, k, l, ndim) * inv_rho2
+            T[i, k] -= p[i] * inv_rho2
+
+
+@nb.njit(cache=True, inline="always")
+def _symmetric_slot(k, l, ndim):
+    """Column of component (k, l) of a symmetric tensor stored as layout.symmetric_component
+    reads it: the diagonal, then (0, 1), (0, 2), (1, 2); in 2D the diagonal, then (0, 1)."""
+    if k == l:
+        return k
+    if ndim < 3:
+        return 2
+    lo, hi = min(k, l), max(k, l)
+    if lo == 0:
+        return 3 if hi == 1 else 4
+    return 5
 
 
 @nb.njit(cache=True, fastmath=FASTMATH)
@@ -212,9 +227,12 @@ def _make(NDIM, RZ, MODE, ART, FAST):
         (the switch) when it is not empty."""
         n = x.shape[0]
         inv_h, norm = kernel_scales(h, sigma, NDIM)
-        mp = np.empty(n)
-        planar_masses(m, x, AXISYMMETRIC if RZ else 0, mp)
-        T = np.empty((n, NDIM, NDIM))
+        if RZ:
+            mp = np.empty(n)
+            planar_masses(m, x, AXISYMMETRIC, mp)
+        else:
+            mp = m   # planar masses are the masses: no copy
+        T = np.empty((n, NDIM * (NDIM + 1) // 2))
         DP = density_product
         SWITCH = alpha_visc.size > 0
         stress_over_density(S, p, rho, NDIM, DP, T)
@@ -328,8 +346,8 @@ def _make(NDIM, RZ, MODE, ART, FAST):
                 ti = 0.0
                 tj = 0.0
                 for l in range(NDIM):
-                    ti += T[i, k, l] * _pick(l, gi0, gi1, gi2)
-                    tj += T[j, k, l] * _pick(l, gj0, gj1, gj2)
+                    ti += T[i, _symmetric_slot(k, l, NDIM)] * _pick(l, gi0, gi1, gi2)
+                    tj += T[j, _symmetric_slot(k, l, NDIM)] * _pick(l, gj0, gj1, gj2)
                 if contrast:
                     ti /= x_pair
                     tj /= x_pair
