@@ -3,7 +3,21 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import thermal
 from .eos.registry import module_for
+
+
+def eos_parameters(material) -> np.ndarray:
+    """The material's packed EOS constants, with what its EOS takes from the thermal section:
+    the boiling plateau, where an expanded Mie-Grüneisen state turns from condensed to vapour."""
+    eos = module_for(material.eos)
+    params = eos.parameters(material.eos)
+    attach = getattr(eos, "with_vaporisation_plateau", None)
+    section = getattr(material, "thermal", None)
+    if attach is not None and section is not None:
+        plateau = thermal.parameters(section)
+        params = attach(params, material.eos, plateau[thermal.E_VAP_START], plateau[thermal.E_VAP_END])
+    return params
 
 
 class MaterialSet:
@@ -12,7 +26,7 @@ class MaterialSet:
         self.entries = []
         for mat_id, (name, material) in enumerate(plan.materials):
             eos = module_for(material.eos)
-            self.entries.append((mat_id, name, eos, eos.parameters(material.eos)))
+            self.entries.append((mat_id, name, eos, eos_parameters(material)))
 
     def update_pressure(self, particles) -> None:
         """p and c_s of the owned particles from their rho and u."""

@@ -14,6 +14,7 @@ import numpy as np
 from ..config.schema import Deck
 from ..errors import SceneError
 from ..physics.eos.registry import module_for
+from ..physics.materials import eos_parameters
 from .lattice import fill, spherical_shells
 from .regions import registry as regions
 from .velocities import cantilever_velocity, initial_velocity, rotation_velocity
@@ -44,7 +45,7 @@ def build_bodies(deck: Deck, clip=None) -> tuple[dict, list[int]]:
         n = len(lattice.index)
         material = deck.materials[body.material]
         eos = module_for(material.eos)
-        params = eos.parameters(material.eos)
+        params = eos_parameters(material)
         u0 = (body.specific_energy if body.specific_energy is not None
               else eos.specific_energy_from_pressure(body.density, body.pressure, params))
         velocity = np.zeros((n, ndim))

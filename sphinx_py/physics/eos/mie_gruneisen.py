@@ -41,6 +41,18 @@ Defaults gamma_gas = 0.5, alpha = 5: Tillotson's a and alpha, which aluminium, i
 share in Melosh (1989) table AII.3 and Benz & Asphaug (1999) (the library's `aluminium_tillotson`,
 `iron_tillotson`, `basalt`). `expansion: {alpha: 0, beta: 0}` gives the old linear form
 p = rho0 c0^2 mu + Gamma0 rho0 e bit for bit (pyKO's MGR form; spall_pyko_test9).
+Condensed, hybrid and vapour (Tillotson's energy split): the fade above describes a vapour. An
+expanded state below the incipient vaporisation energy E_iv is a stretched solid or liquid, which
+keeps its cohesion: it takes the linear form p = rho0 c0^2 mu + Gamma0 rho0 e (its tension held by
+the fracture model), above the complete vaporisation energy E_cv it takes MG-2, and between them p
+is linear in e, as in Tillotson's hybrid region. E_iv and E_cv default to the boiling plateau of
+the material's `thermal` section (physics/thermal.py; 2.6 and 13.5 MJ/kg for 6061-T6, against
+Tillotson's 3.0 and 13.9 for aluminium in Melosh 1989 table AII.3), so the EOS and the debris
+analysis's phases agree; a material without a thermal section and without the deck's
+`expansion.incipient_vaporisation` / `complete_vaporisation` takes MG-2 at every energy. Without
+the split, a bumper particle molten at 0.8 MJ/kg and stretched to 0.5 rho0 is a gas at +0.3 GPa
+instead of a liquid in tension; the thin-bumper deck then expanded its molten projectile to
+1e-6 g/cm^3 and stopped at 3.6 us.
 At mu = 0 both branches give p = Gamma0 rho0 e and dp/drho|e = c0^2, dp/de = Gamma0 rho0,
 so pressure and bulk sound speed are continuous (C1) across the branch point for every e.
 
@@ -60,20 +72,20 @@ Tension hook: `evaluate` writes the raw (possibly negative) pressure. The deck's
 pure function `tensile_limited(p, p_min)`.
 
 params layout (code units: g/cm^3, cm/us, Mbar):
-    [RHO0, C0, S, GAMMA0, P_MIN, ETA_MAX, CS_MIN, GAMMA_GAS, ALPHA, BETA]
+    [RHO0, C0, S, GAMMA0, P_MIN, ETA_MAX, CS_MIN, GAMMA_GAS, ALPHA, BETA, E_IV, E_CV]
 """
 from typing import Literal, Optional
 
 import numba as nb
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from ...config.quantity import Density, Pressure, Velocity
+from ...config.quantity import Density, Pressure, SpecificEnergy, Velocity
 
 NAME = "mie_gruneisen"
 
-RHO0, C0, S, GAMMA0, P_MIN, ETA_MAX, CS_MIN, GAMMA_GAS, ALPHA, BETA = range(10)
-N_PARAMS = 10
+RHO0, C0, S, GAMMA0, P_MIN, ETA_MAX, CS_MIN, GAMMA_GAS, ALPHA, BETA, E_IV, E_CV = range(12)
+N_PARAMS = 12
 
 HUGONIOT_MARGIN = 0.05      # eta_max = (1 - margin)/s: 1 - s eta never drops below 0.05
 CS_FLOOR_FRACTION = 0.01    # c >= 0.01 c0
@@ -96,6 +108,23 @@ class ExpansionDeck(BaseModel):
     beta: float = Field(0.0, ge=0, description="extra decay of the cold tension, "
                         "exp(-beta (rho0/rho - 1)) (Tillotson's beta, 5 for Al); 0: only exp(-alpha z^2), "
                         "the linear form to second order in strain")
+    incipient_vaporisation: Optional[SpecificEnergy] = Field(
+        None, description="specific energy below which an expanded state is condensed (the linear "
+        "form, with cohesion); Tillotson's E_iv. Default: the start of the boiling plateau of the "
+        "material's `thermal` section; without one, every expanded state takes the gas form")
+    complete_vaporisation: Optional[SpecificEnergy] = Field(
+        None, description="specific energy above which an expanded state is a vapour (the faded "
+        "form); between the two the pressure is interpolated linearly in e (Tillotson's E_cv). "
+        "Default: the end of the material's boiling plateau")
+
+    @model_validator(mode="after")
+    def _ordered(self):
+        iv, cv = self.incipient_vaporisation, self.complete_vaporisation
+        if (iv is None) != (cv is None):
+            raise ValueError("set both incipient_vaporisation and complete_vaporisation, or neither")
+        if iv is not None and not cv > iv:
+            raise ValueError(f"complete_vaporisation ({cv}) must be above incipient_vaporisation ({iv})")
+        return self
 
 
 class MieGruneisenDeck(BaseModel):
@@ -129,6 +158,22 @@ def parameters(deck: MieGruneisenDeck) -> np.ndarray:
     if gamma_gas is None:
         gamma_gas = GAMMA_GAS_DEFAULT if deck.gamma0 > 0 else 0.0
     params[GAMMA_GAS], params[ALPHA], params[BETA] = gamma_gas, expansion.alpha, expansion.beta
+    if expansion.incipient_vaporisation is None:    # every expanded state a gas, until
+        params[E_IV] = params[E_CV] = -np.inf       # with_vaporisation_plateau says otherwise
+    else:
+        params[E_IV] = expansion.incipient_vaporisation
+        params[E_CV] = expansion.complete_vaporisation
+    return params
+
+
+def with_vaporisation_plateau(params: np.ndarray, deck: MieGruneisenDeck, e_start: float,
+                              e_end: float) -> np.ndarray:
+    """params with E_iv, E_cv taken from a thermal model's boiling plateau [e_start, e_end],
+    unless the deck set them.  The EOS then calls condensed exactly the states the phase code
+    (physics/thermal.py) calls solid or liquid, and a vapour what it calls vapour."""
+    if deck.expansion.incipient_vaporisation is None and e_end > e_start:
+        params = params.copy()
+        params[E_IV], params[E_CV] = e_start, e_end
     return params
 
 
@@ -217,6 +262,30 @@ def _expanded(rho, params):
 
 
 @nb.njit(cache=True)
+def _expanded_pressure(rho, e, params):
+    """(p, dp/drho|e, dp/de|rho) for rho < rho0.  Condensed (e <= E_iv): the linear form, whose
+    cold term keeps the liquid's cohesion; vapour (e >= E_cv): MG-2; between, p linear in e
+    (Tillotson's hybrid region, Melosh 1989 app. II), so p is continuous in e across both ends."""
+    rho0 = params[RHO0]
+    c0 = params[C0]
+    e_iv = params[E_IV]
+    e_cv = params[E_CV]
+    k = params[GAMMA0] * rho0
+    p_c = rho0 * c0 * c0 * (rho / rho0 - 1.0) + k * e
+    if e <= e_iv:
+        return p_c, c0 * c0, k
+    f, df, g, dg = _expanded(rho, params)
+    p_v = f + g * e
+    if e >= e_cv:
+        return p_v, df + dg * e, g
+    x = (e - e_iv) / (e_cv - e_iv)
+    p = x * p_v + (1.0 - x) * p_c
+    dp_drho = x * (df + dg * e) + (1.0 - x) * c0 * c0
+    dp_de = x * g + (1.0 - x) * k + (p_v - p_c) / (e_cv - e_iv)
+    return p, dp_drho, dp_de
+
+
+@nb.njit(cache=True)
 def cold_part(rho, params):
     """(f, df/drho) with p = f(rho) + G(rho) e: the energy-independent part of the EOS."""
     if rho >= params[RHO0]:
@@ -244,23 +313,43 @@ def pressure_sound_speed(rho, e, params):
         p = f + k * e
         c2 = df + p * k / (rho * rho)
     else:
-        f, df, g, dg = _expanded(rho, params)
-        p = f + g * e
-        c2 = df + dg * e + p * g / (rho * rho)
+        p, dp_drho, dp_de = _expanded_pressure(rho, e, params)
+        c2 = dp_drho + p * dp_de / (rho * rho)
     if not c2 > c_min * c_min:
         c2 = c_min * c_min
     return p, np.sqrt(c2)
 
 
 def specific_energy_from_pressure(rho: float, p: float, params: np.ndarray) -> float:
-    """The e with p(rho, e) = p (exact: p is linear in e at fixed rho).  Where G(rho) = 0 (Gamma0
-    = 0 at rho >= rho0) the pressure does not depend on e: it is f(rho) whatever the deck asks,
-    and e starts at 0."""
-    g, _ = thermal_coefficient(float(rho), params)
-    if g == 0.0:
+    """An e with p(rho, e) = p.  p is linear in e on each branch: exact on the compressed, the
+    condensed and the vapour branch; across the hybrid region between them p is quadratic in e,
+    and bisection finds one root.  Where
+    G(rho) = 0 (Gamma0 = 0 at rho >= rho0) the pressure does not depend on e: it is f(rho)
+    whatever the deck asks, and e starts at 0."""
+    rho = float(rho)
+    if rho >= params[RHO0] or params[E_IV] == -np.inf:
+        g, _ = thermal_coefficient(rho, params)
+        if g == 0.0:
+            return 0.0
+        f, _ = cold_part(rho, params)
+        return (p - f) / g
+    k = params[GAMMA0] * params[RHO0]
+    if k == 0.0:
         return 0.0
-    f, _ = cold_part(float(rho), params)
-    return (p - f) / g
+    e = (p - params[RHO0] * params[C0] ** 2 * (rho / params[RHO0] - 1.0)) / k
+    if e <= params[E_IV]:
+        return e
+    lo, hi = params[E_IV], params[E_CV]
+    if _expanded_pressure(rho, hi, params)[0] <= p:   # at or past complete vaporisation
+        f, _, g, _ = _expanded(rho, params)
+        return (p - f) / g if g > 0.0 else hi
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        if _expanded_pressure(rho, mid, params)[0] < p:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
 
 
 @nb.njit(cache=True)
