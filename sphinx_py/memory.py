@@ -13,7 +13,10 @@ import math
 import socket
 from pathlib import Path
 
+import numpy as np
+
 from .errors import DeckError
+from .neighbours.cell_list import PAIR_INDEX
 from .particles import Particles
 from .scene.regions import registry as regions
 
@@ -55,7 +58,8 @@ def bytes_per_particle(plan) -> tuple[int, float]:
     fields = Particles(ndim, plan.fields, 0).nbytes_per_particle()
     support = plan.kernel.support
     neighbours = _SUPPORT_VOLUME[ndim] * (support / 2.0 * 2.0 * plan.smoothing.eta) ** ndim
-    return fields, 8.0 * neighbours  # two int64 per stored pair
+    # half the neighbours are stored (each pair once), as two row indices of PAIR_INDEX
+    return fields, neighbours / 2.0 * 2 * np.dtype(PAIR_INDEX).itemsize
 
 
 def particle_estimates(deck) -> list[float]:
