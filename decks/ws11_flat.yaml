@@ -20,22 +20,17 @@ output:
 domain:
   ndim: 2
   geometry: axisymmetric
-# EOS: the library's Mie-Grueneisen with a pressureless expanded state, expansion gamma_gas 0
-# (p -> 0 as rho -> 0, not 0.5 rho e).  The seed's cloud is "liquid at the vaporization
-# temperature", whose pressure is a vapour pressure, nothing on a GPa scale; with the default gas
-# law every cold spray particle (0.1 MJ/kg) was a gas expanding at its escape speed, and the cloud
-# front's continuity densities ran away at 4.6 us (docs/impacts.md, "The runs with the decks' EOS").
-# Density floors at 1e-4 rho0 (= integrator.vacuum_density_ratio), a guard reported when it acts.
+# EOS: the library's Mie-Grueneisen with its expanded branch (condensed below the boiling plateau,
+# a fading gas above it; physics/eos/mie_gruneisen.py).  Density floors at 1e-4 rho0
+# (= integrator.vacuum_density_ratio): a guard against near-vacuum spray, reported when it acts.
 materials:
   al6061:
     library: al_6061_t6
-    eos: {expansion: {gamma_gas: 0.0}}
     strength: {type: elastic_plastic}
     fracture: {model: spall, mode: fail}
     floors: {density: 2.703e-4 g/cm^3}
   al2219:
     library: al_2219_t87
-    eos: {expansion: {gamma_gas: 0.0}}
     strength: {type: elastic_plastic}
     fracture: {model: spall, mode: fail}
     floors: {density: 2.84e-4 g/cm^3}
