@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from sphinx_py.physics.kernels.registry import CUBIC_SPLINE, sigma
-from sphinx_py.physics.solid.forces import PLAIN, STRAIN_RATE, stress_pass
+from sphinx_py.physics.solid.forces import STRAIN_RATE, stress_pass
 
 
 def rings_and_mirrors(n=60, seed=4):
@@ -39,14 +39,15 @@ def rings_and_mirrors(n=60, seed=4):
 
 
 @pytest.mark.unit
-@pytest.mark.parametrize("mode", [PLAIN, STRAIN_RATE])
-def test_axis_ghost_pairs_keep_axial_momentum(mode):
+def test_axis_ghost_pairs_keep_axial_momentum():
+    """The impact decks' variant (r-z, renormalised strain rate); the pair terms do not depend
+    on the gradient mode below the operators' (tests/test_solid_variants.py)."""
     s, n, pi, pj = rings_and_mirrors()
     total = s["x"].shape[0]
     assert np.any(pi >= n) and np.any(pj >= n)          # both orders of the axis-ghost pairs
     a, du, drho, mu = np.zeros((total, 2)), np.zeros(total), np.zeros(total), np.zeros(total)
     L = np.zeros((total, 2, 2))
-    stress_pass(2, True, mode, False)(
+    stress_pass(2, True, STRAIN_RATE, False)(
         s["x"], s["v"], s["m"], s["rho"], s["p"], s["cs"], s["h"], s["S"], np.zeros((0, 3)),
         np.zeros(0), np.zeros((0, 2)), n, pi, pj, CUBIC_SPLINE, sigma("cubic_spline", 2), 1.0,
         2.0, 0.01, 4.0, 0.5, True, a, du, drho, mu, L)

@@ -9,8 +9,9 @@ planar masses m' = m / (2 pi r) and discretise (1/r) div(r sigma) compatibly wit
 equation, so that the pair force between rings i and j is antisymmetric,
     F_ij = 2 pi m'_i m'_j [r_i T_i + r_j T_j + r_ij X_ij] . grad_i W_ij,
 (T the stress over density of physics/solid/forces.py, X the viscosity and artificial stress), and the
-hoop force -sigma_tt/(rho r) e_r does no work beyond the hoop term of du.  Total energy and axial
-momentum are then conserved to round-off except for the one-sided pairs with axis ghosts.
+hoop force -sigma_tt/(rho r) e_r does no work beyond the hoop term of du.  Axial momentum is
+conserved to round-off, the axis ghosts included (below); total energy except for the
+one-sided pairs with axis ghosts (and the time step's own error).
 
 The axis (issue 9).  The axis mirror ghosts (boundaries/mirror.py, r -> -r) complete the sums
 next to the axis.  r sigma is odd in r, so the stress terms use the signed radius of a ghost:
@@ -28,6 +29,22 @@ The hoop strain rate of the deviatoric stress update is blended into its limit o
 does not drive S_rr - S_tt; the limit axisymmetric SPH codes take at the axis (García-Senz,
 Relaño, Cabezón & Bravo 2009, MNRAS 392, 346, treat the near-axis hoop terms in the same spirit).
 A particle that crosses the axis is reflected to r > 0 (boundaries/mirror.py).
+
+Axial momentum at the axis.  A ghost pair (i, j') has its mirror, (j, i'), in the pair list,
+and with the sum form r_i T_i + r_j' T_j' the two get the same axial force, not opposite ones
+(z and the zz components are even under the mirror, r and the rz components odd): the axis
+ghosts were a source of axial momentum wherever the neighbourhood of the axis is not uniform
+in z, e.g. -5e-4 of it in 1 us where a disc meets a plate of twice its spacing on the axis, and
+-1.25e-3 for WS-11 (docs/impacts.md, "Conservation at contacts").  The axial component of an
+axis-ghost pair is therefore taken in the difference form r_j' T_j' - r_i T_i, which the mirror
+pair returns with the opposite sign, so that the ghost pairs' axial forces cancel pairwise; it
+also gives a ring no axial force from its own mirror, as symmetry requires.  It is as
+consistent a gradient of r sigma as the sum form (the difference form is the one exact for a
+constant), and next to the axis it came out closer to the interior: in a flat disc-on-plate
+impact the first row's axial velocity departs from the 8th row's by 0.028 cm/us rms
+(0.045 max) at 0.05 us, against 0.036 (0.068) with the sum form (impact at 1.05 cm/us).  The
+radial component keeps the sum form: radial momentum is not conserved in r-z anyway, and the
+hoop term balances it for a uniform stress.
 """
 import numba as nb
 
