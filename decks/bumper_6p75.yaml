@@ -31,11 +31,6 @@ domain:
 materials:
   al6061:
     library: al_6061_t6
-    # The linear expanded branch (p = rho0 c0^2 mu + Gamma0 rho0 e below rho0), not the
-    # default's fade to a gas: that one expands molten aluminium far below its boiling
-    # energy (0.8-1.1 MJ/kg here) as a gas, the front runs 15% faster and the runs stop
-    # (docs/impacts.md "Which expanded branch").
-    eos: {expansion: {alpha: 0, beta: 0}}
     strength: {type: elastic_plastic}
     fracture: {model: spall, mode: fail}
 bodies:

@@ -305,10 +305,10 @@ def test_low_resolution_bumper_conserves(low_res_bumper):
 # 6.75 km/s, with the bumper's material.  The sheet's free surface should fly at the 1D value
 # below; SPH overshoots it while the sheet is only a few particles thick (an SPH shock is
 # several smoothing lengths wide, wider than the sheet) and converges from above as the layers
-# across the sheet increase (docs/impacts.md "What sets the front").  The EOS is the bumper decks'
-# linear expanded branch (expansion alpha = beta = 0, as free_surface_velocity_1d assumes): the
-# default's fade to a gas has no p = 0 on the release (the melt expands to vacuum), so no finite
-# free-surface velocity to converge to.
+# across the sheet increase (docs/impacts.md "What sets the front").  The EOS is pinned to the
+# linear expanded branch (expansion alpha = beta = 0) that free_surface_velocity_1d integrates; the
+# library default agrees with it below the incipient vaporisation energy (2.6 MJ/kg), where every
+# expanded state of this release lies (1.1 MJ/kg at p = 0).
 ONE_D = """
 run: {{end_time: 0.3 us, snapshot_every: 0.3 us, progress: 'off', output_dir: '{out}'}}
 domain: {{ndim: 1}}
