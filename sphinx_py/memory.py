@@ -24,8 +24,10 @@ from .scene.regions import registry as regions
 # the pair list stores half of them.
 _SUPPORT_VOLUME = {1: 2.0, 2: math.pi, 3: 4.0 / 3.0 * math.pi}
 GiB = 2.0 ** 30
-# Blocks of at least this size are mapped by themselves (glibc's M_MMAP_THRESHOLD, below).
-LARGE_BLOCK = 2 ** 20
+# Blocks of at least this size are mapped by themselves (glibc's M_MMAP_THRESHOLD, below): its
+# default starting value, kept fixed (1 MiB measured 10-20 B per particle more: the scalar
+# columns of 1e5 rows, 0.8 MB, then stayed in the heap).
+LARGE_BLOCK = 2 ** 17
 _M_MMAP_THRESHOLD = -3   # glibc malloc.h
 
 
@@ -37,9 +39,9 @@ def return_large_blocks() -> bool:
     force pass's stress tensors, the pair search's sorted copies, the mirror transforms).  By
     default glibc raises its mmap threshold to the size of each large block freed, up to 32
     MiB, so from the first step on these arrays come from the heap, whose freed pages stay
-    resident between the allocations of different sizes: measured on the 3D Taylor rod at 1e5
-    to 3e5 particles, 140 B per particle more peak RSS than with the threshold fixed (issue 17,
-    docs/performance.md).  A fixed threshold also leaves the unused capacity of the particle
+    resident between the allocations of different sizes: measured on the 3D Taylor rod between
+    1e5 and 3e5 particles, some 150 B per particle more peak RSS than with the threshold fixed
+    (issue 17, docs/performance.md).  A fixed threshold also leaves the unused capacity of the particle
     and pair buffers (np.zeros, np.empty) unmapped until it is written.  Cost: the kernel
     zero-fills the pages of each fresh scratch array, within the noise of a step."""
     name = ctypes.util.find_library("c")
