@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .fields import GHOST, TENSOR_AXES, TENSOR_COMPONENTS, FieldSpec, components, names_with
+from .fields import GHOST, RATE, TENSOR_AXES, TENSOR_COMPONENTS, FieldSpec, components, names_with
 
 # The field declarations live with the packages that use them (sphinx_py/fields.py,
 # physics/packages.py); a scene's fields are its plan's (plan.py).
@@ -84,3 +84,11 @@ class Particles:
     def nbytes_per_particle(self) -> int:
         return sum(np.dtype(spec.dtype).itemsize * spec.components(self.ndim)
                    for spec in self.spec.values())
+
+    def nbytes_per_ghost_row(self) -> int:
+        """What a ghost row occupies once written: the fields a ghost carries (GHOST) and the
+        rates (the pair passes write theirs for every row; all rates counted); the rest of a
+        ghost row is never written (_reserve), so its pages are never resident
+        (memory.return_large_blocks)."""
+        return sum(np.dtype(spec.dtype).itemsize * spec.components(self.ndim)
+                   for spec in self.spec.values() if spec.has(GHOST) or spec.has(RATE))

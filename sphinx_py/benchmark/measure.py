@@ -267,7 +267,7 @@ def measure(problem, size, comm, repeat=3, steps=None, warmup=None, profile=Fals
         "fields": float(p.nbytes_per_particle()),
         "pairs": BYTES_PER_STORED_PAIR * pairs_per_step / max(particles, 1),
         "search_temporaries": scene.rates.pairs.temporary_bytes / n_owned,
-        "ghost_rows": p.nbytes_per_particle() * (rows_per_owned - 1.0),
+        "ghost_rows": p.nbytes_per_ghost_row() * (rows_per_owned - 1.0),
     }
     memory["total"] = sum(memory.values())
     memory["pair_capacity"] = BYTES_PER_STORED_PAIR * scene.rates.pairs.pair_i.size / n_owned
