@@ -1,12 +1,18 @@
 # The thin bumper at 6.75 km/s (decks/bumper_6p75.yaml: the seed's Fig. 3 shot after Piekutowski
-# 1992) at a finer spacing, 0.009525 cm: four layers across the 0.0381 cm sheet, 3,908 particles
-# in the sphere, 630 in the sheet (4,538 in all), ~6,000 steps to 10 us (about 25 min on 2 ranks
-# of this loaded 2-core machine).  Same physics: the library's 6061-T6 (Steinberg 1991 Mie-
-# Grueneisen, the seed's G 265 kbar, Y 2.75 kbar, spall 6 kbar), phases, elastic-perfectly
-# plastic, spall 'fail', the fragment catalogue on; no particle division.  The convergence of the
-# debris numbers over 0.038 / 0.01905 / 0.0127 / 0.009525 cm is in docs/impacts.md: from this
-# deck to bumper_6p75.yaml the cloud's speeds, extent and mass change by 2-3% at 10 us (the
-# leading edge 7.58 against 7.82 km/s), the vapour mass and the sheet's hole by 20-30%.
+# 1992) at the resolution where its debris numbers have converged: spacing 0.00635 cm, six layers
+# across the 0.0381 cm sheet, 10,210 particles (about 8,800 in the sphere, 1,400 in the sheet).
+# Cost: 14,641 steps to 10 us, 261 CPU-seconds; 13 min on 1 rank of a 2-core machine shared with
+# other runs (load 8).  A "fine" deck: on a loaded machine expect tens of minutes.
+# Against 9 layers (0.004233 cm, 22,960 particles, 859 CPU-s) at 10 us: the leading edge, the
+# foremost 1% of the mass, the maximum speed, the cloud's extent and mass and the sheet's hole
+# agree to 1-4%, the solid and liquid masses to 5%; the vapour mass (1.5% of the cloud) and the
+# largest fragment (3.6 against 4.4 mm) have not converged (docs/impacts.md "Convergence of the
+# debris numbers at 10 us").  The leading edge here (7.30 km/s = 1.08 V) is still above the
+# converged 0.975 V: the front needs more layers than the cloud (docs/impacts.md "The leading
+# edge, and its convergence").
+# Same physics as bumper_6p75.yaml: the library's 6061-T6 (Steinberg 1991 Mie-Grueneisen, the
+# seed's G 265 kbar, Y 2.75 kbar, spall 6 kbar), phases, elastic-perfectly plastic, spall 'fail',
+# the fragment catalogue on; no particle division.
 run:
   end_time: 10 us
   snapshot_every: 5 us
@@ -30,14 +36,14 @@ bodies:
   - name: projectile
     material: al6061
     region: {shape: sphere, centre: [0 cm, -0.4814 cm], radius: 0.475 cm}
-    lattice: {type: cubic, spacing: 0.009525 cm}
+    lattice: {type: cubic, spacing: 0.00635 cm}
     density: 2.703 g/cm^3
     velocity: [0 m/s, 6.75 km/s]
     specific_energy: 0 J/kg
   - name: bumper
     material: al6061
     region: {shape: plate, normal: y, position: 0 cm, thickness: 0.0381 cm, radius: 1.5 cm}
-    lattice: {type: cubic, spacing: 0.009525 cm}
+    lattice: {type: cubic, spacing: 0.00635 cm}
     density: 2.703 g/cm^3
     specific_energy: 0 J/kg
 physics:

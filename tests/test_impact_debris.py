@@ -257,10 +257,10 @@ def test_low_resolution_bumper_cloud_and_hole(low_res_bumper):
 # 1% of the mass moves at 6.86 km/s at 0.5 us and 6.82 at 1 us), the sheet cut to 0.6 cm radius
 # (its edge's release needs > 1 us to reach the axis; at 3 layers radius 1.0 and 1.5 cm give the
 # same front to 0.13%).  docs/impacts.md "The leading edge, and its convergence": the foremost
-# 1% of the cloud's mass runs at 7.54/7.14/6.99/6.82 km/s at 1 us with 3/6/9/15 layers, and its
-# extrapolation to infinitely many layers, 6.3-6.7 km/s = 0.93-0.99 x 6.75, is in the band
-# 0.9-1.0 x 6.75 km/s (the seed / Piekutowski 1992); 15 layers (61,000 particles) is too costly
-# for CI, so this test checks the trend and its first two points.
+# 1% of the cloud's mass runs at 7.54/7.14/6.99/6.82 km/s at 1 us with 3/6/9/15 layers and at
+# 6.70 km/s = 0.993 x 6.75 with 30 (0.25 us), inside the band 0.9-1.0 x 6.75 km/s (the
+# seed / Piekutowski 1992; extrapolated 0.975 x 6.75); 15 and 30 layers (61,000 and 243,000
+# particles) are too costly for CI, so this test checks the trend and its first two points.
 FRONT_RUN = ["run.end_time=0.5 us", "run.snapshot_every=0.5 us", "run.progress=off",
              "bodies.1.region.radius=0.6 cm"]
 
