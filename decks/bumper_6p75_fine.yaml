@@ -1,8 +1,8 @@
 # The thin bumper at 6.75 km/s (decks/bumper_6p75.yaml: the seed's Fig. 3 shot after Piekutowski
 # 1992) at the resolution where its debris numbers have converged: spacing 0.00635 cm, six layers
 # across the 0.0381 cm sheet, 10,210 particles (about 8,800 in the sphere, 1,400 in the sheet).
-# Cost: 14,641 steps to 10 us, 261 CPU-seconds; 13 min on 1 rank of a 2-core machine shared with
-# other runs (load 8).  A "fine" deck: on a loaded machine expect tens of minutes.
+# Cost: 8,565 steps to 10 us, 10.3 min on 2 ranks (464 CPU-seconds) of a 2-core machine shared
+# with other runs (load ~8).  A "fine" deck: on a loaded machine expect tens of minutes.
 # Against 9 layers (0.004233 cm, 22,960 particles, 859 CPU-s) at 10 us: the leading edge, the
 # foremost 1% of the mass, the maximum speed, the cloud's extent and mass and the sheet's hole
 # agree to 1-4%, the solid and liquid masses to 5%; the vapour mass (1.5% of the cloud) and the
