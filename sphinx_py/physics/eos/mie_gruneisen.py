@@ -81,6 +81,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from ...config.quantity import Density, Pressure, SpecificEnergy, Velocity
+from .energy_inversion import energy_by_bisection
 
 NAME = "mie_gruneisen"
 
@@ -343,13 +344,7 @@ def specific_energy_from_pressure(rho: float, p: float, params: np.ndarray) -> f
     if _expanded_pressure(rho, hi, params)[0] <= p:   # at or past complete vaporisation
         f, _, g, _ = _expanded(rho, params)
         return (p - f) / g if g > 0.0 else hi
-    for _ in range(100):
-        mid = 0.5 * (lo + hi)
-        if _expanded_pressure(rho, mid, params)[0] < p:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
+    return energy_by_bisection(lambda e: _expanded_pressure(rho, e, params)[0], p, lo, hi)
 
 
 @nb.njit(cache=True)

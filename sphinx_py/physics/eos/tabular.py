@@ -35,6 +35,7 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from ...config.quantity import Density, Pressure
 from . import table_file
+from .energy_inversion import energy_by_bisection
 from .mie_gruneisen import tensile_limited  # noqa: F401  (the same hook for every solid EOS)
 
 NAME = "tabular"
@@ -191,12 +192,4 @@ def specific_energy_from_pressure(rho: float, p: float, params: np.ndarray) -> f
         raise ValueError(f"tabular EOS: the pressure {p / table_file.PRESSURE_TO_CODE:g} GPa is "
                          f"outside the table's range {p_lo / table_file.PRESSURE_TO_CODE:g} to "
                          f"{p_hi / table_file.PRESSURE_TO_CODE:g} GPa at rho = {rho:g} g/cm^3")
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if pressure_sound_speed(float(rho), mid, params)[0] < p:
-            lo = mid
-        else:
-            hi = mid
-        if hi - lo <= 1e-15 * max(abs(hi), 1e-30):
-            break
-    return 0.5 * (lo + hi)
+    return energy_by_bisection(lambda e: pressure_sound_speed(float(rho), e, params)[0], p, lo, hi)

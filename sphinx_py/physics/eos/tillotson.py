@@ -48,6 +48,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from ...config.quantity import Density, Pressure, SpecificEnergy
+from .energy_inversion import energy_by_bisection
 from .mie_gruneisen import tensile_limited  # noqa: F401  (the same hook for both solid EOS)
 
 NAME = "tillotson"
@@ -189,15 +190,7 @@ def specific_energy_from_pressure(rho: float, p: float, params: np.ndarray) -> f
         hi *= 2.0
         if hi > 1e6 * params[E_CV]:
             raise ValueError(f"Tillotson: no specific energy gives p = {p!r} at rho = {rho!r}")
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if pressure_derivatives(rho, mid, params)[0] < p:
-            lo = mid
-        else:
-            hi = mid
-        if hi - lo <= 1e-15 * max(hi, 1e-30):
-            break
-    return 0.5 * (lo + hi)
+    return energy_by_bisection(lambda e: pressure_derivatives(rho, e, params)[0], p, lo, hi)
 
 
 @nb.njit(cache=True)
