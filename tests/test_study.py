@@ -251,3 +251,32 @@ metrics: [{{l1: rho}}]
     assert runner.Runner(study, warmup=False, log=lambda _: None).run() == []
     again = runner.Runner(study, warmup=False, retry_failed=True, log=lambda _: None).run()
     assert sorted(again) == ["blows_up", "crashes"]
+
+
+def test_a_stop_signal_while_a_variant_starts_stops_that_variant_too(tmp_path, monkeypatch):
+    """SIGTERM arriving between a child's start and its entry in the running table (the race
+    that once left an orphan writing into the run directory a resumed study then refused): the
+    study ends with the signal, and the child just started is stopped with it, not left running."""
+    from sphinx_py.study import runner
+    study = load_study(_study(tmp_path, f"""
+output_dir: {tmp_path / 'out'}
+variants: [{{name: sleeper}}]
+metrics: [{{l1: rho}}]
+"""))
+    monkeypatch.setattr(runner, "command", lambda s, v, repeat=0:
+                        [sys.executable, "-c", "import time; time.sleep(60)"])
+    started = []
+    real_popen = subprocess.Popen
+
+    def popen_then_signal(*args, **kwargs):
+        proc = real_popen(*args, **kwargs)
+        started.append(proc)
+        os.kill(os.getpid(), signal.SIGTERM)   # delivered before Popen returns to _start
+        return proc
+
+    monkeypatch.setattr(runner.subprocess, "Popen", popen_then_signal)
+    with pytest.raises(KeyboardInterrupt):
+        runner.Runner(study, warmup=False, log=lambda _: None).run()
+    assert len(started) == 1
+    assert started[0].poll() is not None       # stopped and reaped, not an orphan
+    assert runner.read_result(study, study.variants[0]) is None   # a resumed study reruns it

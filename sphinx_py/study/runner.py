@@ -112,6 +112,8 @@ class Runner:
         self.first_started: dict = {}
         self.repeats_done: dict = {}
         self.ran: list[str] = []
+        self._starting = False        # inside _start: a stop signal waits until the child is known
+        self._deferred_signal = None
 
     def pending(self) -> list[Variant]:
         todo = []
@@ -128,7 +130,8 @@ class Runner:
         skipped = len(self.study.variants) - len(todo)
         if skipped:
             self.log(f"study: {skipped} variant(s) already recorded, {len(todo)} to run")
-        previous = signal.signal(signal.SIGTERM, _raise_interrupt)
+        previous = {sig: signal.signal(sig, self._on_stop_signal)
+                    for sig in (signal.SIGTERM, signal.SIGINT)}
         try:
             if self.warmup:
                 self._warm(todo)
@@ -143,8 +146,18 @@ class Runner:
             self._stop_all()
             raise
         finally:
-            signal.signal(signal.SIGTERM, previous)
+            for sig, handler in previous.items():
+                signal.signal(sig, handler)
         return self.ran
+
+    def _on_stop_signal(self, signum, frame):
+        """SIGTERM/SIGINT: stop the study, but not between a child's start and its entry in
+        `running`: a child started there would outlive the study and write into the run
+        directory that the resumed study gives the same variant afresh."""
+        if self._starting:
+            self._deferred_signal = signum
+            return
+        raise KeyboardInterrupt(f"signal {signum}")
 
     def _warm(self, todo) -> None:
         """Compile the Numba kernels before anything is timed, one process at a time (parallel
@@ -190,13 +203,20 @@ class Runner:
         suffix = "" if repeat == 0 else f"_{repeat}"
         out = open(vdir / f"stdout{suffix}.txt", "w")
         err = open(vdir / f"stderr{suffix}.txt", "w")
-        proc = subprocess.Popen(cmd, stdout=out, stderr=err, stdin=subprocess.DEVNULL,
-                                env=self.env, start_new_session=True)
-        started = self.first_started.get(variant.name) if repeat else None
-        self.running[variant.name] = (proc, variant, started or time.perf_counter(),
-                                      (out, err, cmd))
+        self._starting = True
+        try:
+            proc = subprocess.Popen(cmd, stdout=out, stderr=err, stdin=subprocess.DEVNULL,
+                                    env=self.env, start_new_session=True)
+            started = self.first_started.get(variant.name) if repeat else None
+            self.running[variant.name] = (proc, variant, started or time.perf_counter(),
+                                          (out, err, cmd))
+        finally:
+            self._starting = False
         self.first_started[variant.name] = self.running[variant.name][2]
         self.repeats_done[variant.name] = repeat
+        if self._deferred_signal is not None:
+            signum, self._deferred_signal = self._deferred_signal, None
+            raise KeyboardInterrupt(f"signal {signum}")
 
     def _reap(self, wait: bool) -> None:
         while self.running:
@@ -259,7 +279,3 @@ class Runner:
             out.close()
             err.close()
         self.running.clear()
-
-
-def _raise_interrupt(signum, frame):
-    raise KeyboardInterrupt(f"signal {signum}")
