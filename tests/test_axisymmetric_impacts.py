@@ -226,7 +226,8 @@ def test_time_step_collapse_names_the_particle_and_the_criterion():
     h, cs, mu, a = np.full(n, 0.01), np.full(n, 0.5), np.zeros(n), np.zeros((n, 2))
     rho, drho = np.full(n, 2.7), np.zeros(n)
     drho[2] = -2.7e6                       # a volume doubling every 1e-6 us
-    dt, row, criterion = time_step_limits(h, cs, mu, a, rho, drho, n, 0.3, 1.0, 2.0, 0.25)
+    dt, row, criterion = time_step_limits(h, cs, mu, a, rho, drho, n, 0.3, 1.0, 2.0, 0.25,
+                                          np.zeros(n, np.int32), np.full(1, -np.inf))
     assert row == 2 and CRITERIA[criterion].startswith("density rate")
     assert dt == pytest.approx(0.3 * 2.7 / 2.7e6)
 

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from sphinx_py.config.loader import validate
-from sphinx_py.integrate.timestep import CRITERIA, rates_off_vacuum, time_step_limits, vacuum_densities
+from sphinx_py.integrate.timestep import CRITERIA, time_step_limits, vacuum_densities
 from sphinx_py.plan import build_plan
 
 pytestmark = pytest.mark.unit
@@ -26,18 +26,20 @@ def deck(**integrator):
 
 def test_near_vacuum_density_rate_does_not_limit_the_step():
     rho_vacuum = vacuum_densities(build_plan(deck()))
-    assert list(rho_vacuum) == [0.0, pytest.approx(2.7e-4)]          # gas: no rho0, always counts
-    assert vacuum_densities(build_plan(deck(vacuum_density_ratio=None))) is None
+    assert list(rho_vacuum) == [-np.inf, pytest.approx(2.7e-4)]      # gas: no rho0, always counts
+    assert list(vacuum_densities(build_plan(deck(vacuum_density_ratio=None)))) == [-np.inf] * 2
     n = 3
     h, cs, mu, a = np.full(n, 0.01), np.full(n, 0.5), np.zeros(n), np.zeros((n, 1))
     rho = np.array([2.7, 1e-5, 1e-5])
     mat = np.array([1, 1, 0])
     drho = np.array([0.0, -1e-5 * 1e4, 0.0])                         # a 1e4 /us relative rate
-    dt, row, criterion = time_step_limits(h, cs, mu, a, rho, drho, n, 0.3, 1.0, 2.0, 0.25)
+    none = np.full(2, -np.inf)
+    dt, row, criterion = time_step_limits(h, cs, mu, a, rho, drho, n, 0.3, 1.0, 2.0, 0.25, mat, none)
     assert row == 1 and CRITERIA[criterion].startswith("density rate")
-    off = rates_off_vacuum(rho, drho, mat, rho_vacuum, n)
-    assert list(off) == [0.0, 0.0, 0.0] and drho[1] != 0.0              # a copy: drho untouched
-    dt, row, criterion = time_step_limits(h, cs, mu, a, rho, off, n, 0.3, 1.0, 2.0, 0.25)
+    dt, row, criterion = time_step_limits(h, cs, mu, a, rho, drho, n, 0.3, 1.0, 2.0, 0.25, mat,
+                                          rho_vacuum)
     assert CRITERIA[criterion].startswith("Courant") and dt == pytest.approx(0.3 * 0.01 / (0.5 * 2.2))
     drho[2] = -1e-5 * 1e4                                             # the gas particle counts
-    assert rates_off_vacuum(rho, drho, mat, rho_vacuum, n)[2] == drho[2]
+    dt, row, criterion = time_step_limits(h, cs, mu, a, rho, drho, n, 0.3, 1.0, 2.0, 0.25, mat,
+                                          rho_vacuum)
+    assert row == 2 and CRITERIA[criterion].startswith("density rate")

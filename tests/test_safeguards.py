@@ -37,11 +37,13 @@ def test_viscosity_is_named_when_the_viscous_signal_dominates():
     h, cs, mu, a = np.full(n, 0.01), np.full(n, 0.5), np.zeros(n), np.zeros((n, 1))
     rho, drho = np.ones(n), np.zeros(n)
     mu[1] = 5.0                         # 1.2 beta mu = 12 >> c = 0.5
-    dt, row, criterion = time_step_limits(h, cs, mu, a, rho, drho, n, 0.3, 1.0, 2.0, 0.25)
+    dt, row, criterion = time_step_limits(h, cs, mu, a, rho, drho, n, 0.3, 1.0, 2.0, 0.25,
+                                          np.zeros(n, np.int32), np.full(1, -np.inf))
     assert row == 1 and CRITERIA[criterion].startswith("viscosity")
     assert dt == pytest.approx(0.3 * 0.01 / (0.5 + 1.2 * (0.5 + 2.0 * 5.0)))
     mu[1] = 0.0
-    dt, row, criterion = time_step_limits(h, cs, mu, a, rho, drho, n, 0.3, 1.0, 2.0, 0.25)
+    dt, row, criterion = time_step_limits(h, cs, mu, a, rho, drho, n, 0.3, 1.0, 2.0, 0.25,
+                                          np.zeros(n, np.int32), np.full(1, -np.inf))
     assert CRITERIA[criterion].startswith("Courant (sound")
 
 

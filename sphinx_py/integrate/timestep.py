@@ -7,7 +7,6 @@ docs/extremes.md 'Hull contact')."""
 from __future__ import annotations
 
 import math
-from typing import Optional
 
 import numba as nb
 import numpy as np
@@ -21,7 +20,8 @@ CRITERIA = ("Courant (sound speed)", "force (|a|)",
 
 
 @nb.njit(cache=True)
-def time_step_limits(h, cs, mu_max, a, rho, drho, n_owned, cfl, alpha, beta, force_factor):
+def time_step_limits(h, cs, mu_max, a, rho, drho, n_owned, cfl, alpha, beta, force_factor, mat,
+                     rho_vacuum):
     """(dt, row, criterion): the smallest over the owned particles of
         the viscous Courant condition cfl h / (c + 1.2 (alpha c + beta max|mu_ij|))
             (Monaghan 1992, Annu. Rev. Astron. Astrophys. 30, 543, eq. 10.2),
@@ -29,7 +29,12 @@ def time_step_limits(h, cs, mu_max, a, rho, drho, n_owned, cfl, alpha, beta, for
         the density-rate condition cfl rho / |drho/dt|: no particle's volume changes by more
             than a fraction ~cfl in one step (a cold expanding debris particle has no sound
             speed to limit it, and its continuity density would otherwise be extrapolated
-            far beyond the rate it was computed at),
+            far beyond the rate it was computed at), except for near-vacuum particles
+            (rho <= rho_vacuum[mat], at or below: a density floor there counts): one at ~1e-5
+            rho0 whose neighbours have flown apart (h held at its cap) sees them by volumes
+            m_j/rho_j far larger than its kernel's, so its relative rate runs away (WS-12 at
+            10.8 us: 2.5e-5 g/cm^3, the step 1/100 of its largest) while its pressure,
+            ~gamma_gas rho e, moves nothing; the exp update keeps its rho > 0,
     with the row and the criterion (an index into CRITERIA) that set it; row -1 when no
     particle limits the step.  The Courant limit is reported as "viscosity" when the
     approach-speed part 1.2 beta mu of its signal speed exceeds the sound-speed part
@@ -53,46 +58,30 @@ def time_step_limits(h, cs, mu_max, a, rho, drho, n_owned, cfl, alpha, beta, for
             if limit < dt:
                 dt, row, criterion = limit, i, 1
         rate = abs(drho[i])
-        if rate > 0.0:
+        if rate > 0.0 and rho[i] > rho_vacuum[mat[i]]:
             limit = cfl * rho[i] / rate
             if limit < dt:
                 dt, row, criterion = limit, i, 2
     return dt, row, criterion
 
 
-@nb.njit(cache=True)
-def rates_off_vacuum(rho, drho, mat, rho_vacuum, n_owned):
-    """drho with the near-vacuum particles' rates (rho <= rho_vacuum[mat]) set to 0: the density
-    rates that limit the step.  A particle at ~1e-5 rho0 whose neighbours have flown apart
-    (h held at its cap) sees them by volumes m_j/rho_j far larger than its kernel's, so its
-    relative rate runs away (WS-12 at 10.8 us: 2.5e-5 g/cm^3, the step 1/100 of its largest)
-    while its pressure, ~gamma_gas rho e, moves nothing; the exp update keeps its rho > 0."""
-    out = drho[:n_owned].copy()
-    for i in range(n_owned):
-        if rho[i] <= rho_vacuum[mat[i]]:   # at or below: a density floor there counts
-            out[i] = 0.0
-    return out
-
-
-def vacuum_densities(plan) -> Optional[np.ndarray]:
-    """Per material, the density below which a particle is near-vacuum for the step (0 for
-    materials without an EOS rho0, e.g. gases); None when the deck sets no ratio."""
+def vacuum_densities(plan) -> np.ndarray:
+    """Per material, the density at or below which a particle is near-vacuum for the step:
+    ratio * rho0 of its EOS, and -inf (none) for materials without an EOS rho0 (gases) or when
+    the deck sets no ratio."""
     ratio = plan.integrator.vacuum_density_ratio
-    if ratio is None:
-        return None
     rho0 = [getattr(material.eos, "rho0", None) for _, material in plan.materials]
-    return np.array([0.0 if r is None else ratio * r for r in rho0], np.float64)
+    return np.array([-np.inf if r is None or ratio is None else ratio * r for r in rho0],
+                    np.float64)
 
 
-def local_time_step(particles, integrator, viscosity, rho_vacuum=None):
+def local_time_step(particles, integrator, viscosity, rho_vacuum):
     """This rank's (dt, row, criterion) of time_step_limits for the deck's integrator and
-    viscosity sections (near-vacuum density rates off when rho_vacuum is given)."""
+    viscosity sections; rho_vacuum: vacuum_densities of the plan."""
     p = particles
-    drho = p.drho if rho_vacuum is None else rates_off_vacuum(p.rho, p.drho, p.mat, rho_vacuum,
-                                                              p.n_owned)
-    return time_step_limits(p.h, p.cs, p.mu_max, p.a, p.rho, drho, p.n_owned,
+    return time_step_limits(p.h, p.cs, p.mu_max, p.a, p.rho, p.drho, p.n_owned,
                             integrator.cfl, viscosity.alpha, viscosity.beta,
-                            integrator.force_factor)
+                            integrator.force_factor, p.mat, rho_vacuum)
 
 
 class TimeStepControl:
