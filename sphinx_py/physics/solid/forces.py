@@ -62,7 +62,8 @@ from ..contrast_pairs import across
 from ..gradient_correction import renormalise
 from ..kernels.registry import kernel_scales, pair_derivative, shape
 from ..viscosity import monaghan_pair
-from .layout import AXISYMMETRIC, deviator_component, planar_masses, symmetric_component
+from .layout import (AXISYMMETRIC, deviator_component, planar_masses, symmetric_component,
+                     symmetric_slot)
 
 # the shipped setting; "0" compiles the pass without fast-math, which makes it bit-identical to
 # the loop it replaced: a switch for comparisons, to be used with a NUMBA_CACHE_DIR of its own
@@ -161,28 +162,14 @@ def _products(ndim, p0, p1, p2):
 @nb.njit(cache=True, fastmath=FASTMATH)
 def stress_over_density(S, p, rho, ndim, density_product, T):
     """T_i = (S_i - P_i I)/rho_i^2, or /rho_i in the density-product form (then /rho_j per pair),
-    of every row, by its symmetric components (layout.symmetric_component's order: 6 numbers
+    of every row, by its symmetric components (layout.symmetric_slot's order: 6 numbers
     in 3D rather than 9, a quarter less of the force pass's largest scratch array, issue 17)."""
     for i in range(rho.size):
         inv_rho2 = 1.0 / rho[i] if density_product else 1.0 / (rho[i] * rho[i])
         for k in range(ndim):
             for l in range(k, ndim):
-                T[i, _symmetric_slot(k, l, ndim)] = deviator_component(S, i, k, l, ndim) * inv_rho2
+                T[i, symmetric_slot(k, l, ndim)] = deviator_component(S, i, k, l, ndim) * inv_rho2
             T[i, k] -= p[i] * inv_rho2
-
-
-@nb.njit(cache=True, inline="always")
-def _symmetric_slot(k, l, ndim):
-    """Column of component (k, l) of a symmetric tensor stored as layout.symmetric_component
-    reads it: the diagonal, then (0, 1), (0, 2), (1, 2); in 2D the diagonal, then (0, 1)."""
-    if k == l:
-        return k
-    if ndim < 3:
-        return 2
-    lo, hi = min(k, l), max(k, l)
-    if lo == 0:
-        return 3 if hi == 1 else 4
-    return 5
 
 
 @nb.njit(cache=True, fastmath=FASTMATH)
@@ -346,8 +333,8 @@ def _make(NDIM, RZ, MODE, ART, FAST):
                 ti = 0.0
                 tj = 0.0
                 for l in range(NDIM):
-                    ti += T[i, _symmetric_slot(k, l, NDIM)] * _pick(l, gi0, gi1, gi2)
-                    tj += T[j, _symmetric_slot(k, l, NDIM)] * _pick(l, gj0, gj1, gj2)
+                    ti += T[i, symmetric_slot(k, l, NDIM)] * _pick(l, gi0, gi1, gi2)
+                    tj += T[j, symmetric_slot(k, l, NDIM)] * _pick(l, gj0, gj1, gj2)
                 if contrast:
                     ti /= x_pair
                     tj /= x_pair

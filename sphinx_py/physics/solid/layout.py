@@ -50,16 +50,19 @@ def deviator_component(S, i, a, b, ndim):
 
 
 @nb.njit(cache=True, inline="always")
-def symmetric_component(R, i, a, b, ndim):
-    if ndim < 3:
-        if a == b:
-            return R[i, a]
-        return R[i, 2]
+def symmetric_slot(a, b, ndim):
+    """Column of component (a, b) of a stored symmetric tensor: the diagonal, then (0, 1),
+    (0, 2), (1, 2) in 3D; the diagonal, then (0, 1) in 2D."""
     if a == b:
-        return R[i, a]
+        return a
+    if ndim < 3:
+        return 2
     lo, hi = min(a, b), max(a, b)
-    if lo == 0 and hi == 1:
-        return R[i, 3]
     if lo == 0:
-        return R[i, 4]
-    return R[i, 5]
+        return 3 if hi == 1 else 4
+    return 5
+
+
+@nb.njit(cache=True, inline="always")
+def symmetric_component(R, i, a, b, ndim):
+    return R[i, symmetric_slot(a, b, ndim)]
