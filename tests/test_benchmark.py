@@ -79,3 +79,25 @@ def test_list_and_unknown_problem(capsys):
     listed = capsys.readouterr().out
     assert all(name in listed for name in PROBLEMS)
     assert main(["no-such-problem"]) == 2
+
+
+@pytest.mark.unit
+def test_scaling_worker_steps_a_small_problem(tmp_path):
+    """scripts/scaling.sh's worker (here in-process, one rank) times steps and writes its row."""
+    from sphinx_py.benchmark import scaling
+    out = tmp_path / "row.json"
+    scaling.worker("2d", 0.01, steps=2, warmup=1, out=str(out))
+    (result,) = json.loads(out.read_text())
+    (row,) = result["ranks"]
+    assert result["steps"] == 2 and result["elapsed"] > 0
+    assert 1000 < row["owned"] < 5000 and row["pairs"] > row["owned"]
+
+
+@pytest.mark.unit
+def test_scaling_halves_of_the_oblique_deck_validate():
+    """The independent half of the oblique problem keeps the lattice and halves the plate."""
+    from sphinx_py.benchmark.scaling import DECKS, HALVES, PROBLEMS, QUIET
+    from sphinx_py.config.loader import load_deck
+    deck = load_deck(DECKS / PROBLEMS["oblique"][0], QUIET + HALVES["oblique"])
+    plate = deck.bodies[1].region
+    assert plate.lower[1] == 0.0 and plate.upper[1] > 3.0

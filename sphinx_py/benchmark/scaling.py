@@ -36,8 +36,16 @@ from pathlib import Path
 import numpy as np
 
 DECKS = Path(__file__).resolve().parents[2] / "decks"
-# >= 200,000 particles in 2D (hexagonal, 239,330) and >= 100,000 in 3D (fcc, 108,000)
-PROBLEMS = {"2d": ("sedov_2d.yaml", 0.0022, 2), "3d": ("sedov_3d.yaml", 0.0235, 3)}
+# deck, lattice spacing [cm], dimension.  >= 200,000 particles in 2D (hexagonal, 239,330) and
+# >= 100,000 in 3D (fcc, 108,000); "oblique" is the seed's 3D oblique impact (59,700 particles,
+# strength, contact from the first step: issue 17's target 5)
+PROBLEMS = {"2d": ("sedov_2d.yaml", 0.0022, 2), "3d": ("sedov_3d.yaml", 0.0235, 3),
+            "oblique": ("oblique_60deg.yaml", 0.053333, 3)}
+# How a problem is cut to 1/2 for the independent runs when a coarser lattice would change it:
+# the oblique plate is three lattice layers thick, so it keeps its lattice and loses the half
+# y < 0 of its width (the scene is symmetric in y; the projectile, 5% of the particles, stays
+# whole).  Costs are compared per particle, so the copy need not be exactly half.
+HALVES = {"oblique": ["bodies.1.region.lower=[-5.2 cm, 0 cm, -0.16 cm]"]}
 QUIET = ["run.progress=off", "output.snapshots=false", "output.diagnostics=false"]
 
 
@@ -63,15 +71,17 @@ def worker(problem: str, scale: float, steps: int, warmup: int, out: str,
         raise_priority(priority)
     from ..config.loader import load_deck
     from ..driver import check_finite, set_up
-    from .comm import Communicator
+    from ..parallel.comm import Communicator
 
     world = Communicator()
     comm = Communicator.serial() if independent else world
     deck_file, spacing, ndim = PROBLEMS[problem]
-    spacing *= scale ** (-1.0 / ndim)     # scale < 1: fewer particles, same physics
+    if scale == 0.5 and problem in HALVES:
+        resize = HALVES[problem]
+    else:   # scale < 1: fewer particles, same physics
+        resize = [f"bodies.0.lattice.spacing={spacing * scale ** (-1.0 / ndim)!r} cm"]
     with tempfile.TemporaryDirectory() as tmp:
-        deck = load_deck(DECKS / deck_file, QUIET + [f"bodies.0.lattice.spacing={spacing!r} cm",
-                                                     f"run.output_dir={tmp}"])
+        deck = load_deck(DECKS / deck_file, QUIET + resize + [f"run.output_dir={tmp}"])
         sim = set_up(deck, comm)
         p, control, integrator = sim.particles, sim.control, sim.integrator
         integrator.start(p, sim.initial_pressure, sim.rates.materials)
