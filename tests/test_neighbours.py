@@ -242,3 +242,17 @@ def test_large_3d_against_kdtree():
     assert np.all((pair_i < n_owned) | (pair_j < n_owned)), "ghost-ghost pair"
     assert len(found) == len(reference)
     assert np.array_equal(found, reference)
+
+
+@pytest.mark.unit
+@pytest.mark.parametrize("ndim", [1, 2, 3])
+def test_the_common_reach_spans_exactly_its_cells(ndim):
+    """The search's span (as _fill_pairs computes it) is CELLS_PER_REACH cells for every reach:
+    a span of one more cell finds the same pairs at twice the cost in 3D."""
+    from sphinx_py.neighbours.cell_list import CELLS_PER_REACH, cell_side
+    for reach in np.random.default_rng(7).uniform(1e-4, 10.0, 20000):
+        side = cell_side(reach, ndim)
+        span = int(reach / side)
+        if span * side < reach:
+            span += 1
+        assert span == CELLS_PER_REACH[ndim], reach

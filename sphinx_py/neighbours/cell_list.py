@@ -158,6 +158,14 @@ def _fill_pairs(x, h, n_owned, support, side, common_reach, max_cells, pair_i, p
 CELLS_PER_REACH = {1: 2.0, 2: 2.0, 3: 3.0}
 
 
+def cell_side(common_reach: float, ndim: int) -> float:
+    """A hair wider than reach / k, so that k cells span the common reach: in 3D, (reach / 3) * 3
+    rounds below the reach for about one reach in twelve, and the search box of every particle
+    then grew from 7^3 to 9^3 cells, doubling the search's cost at the particle counts that fell
+    that way (benchmark/per_n.py: 3e5 particles of taylor3d)."""
+    return common_reach / CELLS_PER_REACH[ndim] * (1.0 + 1e-12)
+
+
 class NonFiniteGeometry(ValueError):
     """A row with a NaN/inf coordinate or a non-positive smoothing length reached the pair
     search (the integrator's state check should have stopped the run before)."""
@@ -193,7 +201,7 @@ class PairList:
             raise ValueError(f"{len(h)} rows on one rank: pair indices are 32-bit, use more ranks")
         # the common reach covers 90% of the particles, so only the rest search all around
         common_reach = support * float(np.percentile(h, 90))
-        side = common_reach / CELLS_PER_REACH[ndim]
+        side = cell_side(common_reach, ndim)
         max_cells = 4 * len(h) + 64
         while True:
             count, cells = _fill_pairs(x, h, n_owned, support, side, common_reach, max_cells,
