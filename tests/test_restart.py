@@ -211,3 +211,19 @@ def test_checkpoint_from_before_a_new_key_restarts_with_its_default():
         check_restart_changes(text, load_deck(sedov, ["division.every=5"]))
     relaxed = check_restart_changes(text, load_deck(sedov, ["integrator.dt_collapse=0.001"]))
     assert relaxed == ["integrator.dt_collapse: 0.01 -> 0.001"]
+
+
+def test_checkpoint_from_before_the_expanded_branch_keeps_the_linear_form():
+    """A checkpoint from before Mie-Grueneisen's `expansion` key (0b92b9f) ran the linear
+    expanded form: continuing it under today's default (the Tillotson-like fade) would change
+    its physics mid-run, so that is refused, naming the key; set to the linear form it goes on."""
+    ws12 = REPO / "decks" / "ws12.yaml"
+    deck = load_deck(ws12)
+    old = deck.model_dump(mode="json")
+    for material in old["materials"].values():
+        del material["eos"]["expansion"]
+    text = yaml.safe_dump(old, sort_keys=False)
+    with pytest.raises(DeckError, match=r"materials\.al2219\.eos\.expansion\.alpha"):
+        check_restart_changes(text, deck)
+    linear = [f"materials.{name}.eos.expansion={{alpha: 0, beta: 0}}" for name in old["materials"]]
+    assert check_restart_changes(text, load_deck(ws12, linear)) == []

@@ -8,7 +8,10 @@ relaxed); each change is logged.
 
 A checkpoint written by an older version lacks the keys added since; its deck is read through
 today's schema first, so a new key counts as changed only when this deck sets it away from its
-default (the older run had the default's behaviour, or none at all, for a safeguard).
+default (the older run had the default's behaviour, or none at all, for a safeguard).  Where a
+new key's default changed the physics, its EOS declares what the older runs did (BEFORE_KEYS,
+e.g. Mie-Grueneisen's linear expanded form): the checkpoint's deck takes that, and a restart
+under today's default is refused with the key named.
 """
 from __future__ import annotations
 
@@ -16,6 +19,7 @@ import pydantic
 import yaml
 
 from ..errors import DeckError
+from ..physics.eos.registry import EOS_MODULES
 
 MAY_CHANGE = ("run.end_time", "run.max_steps", "run.snapshot_every", "run.diagnostics_every",
               "run.progress", "run.output_dir", "run.name", "output.", "checkpoint.",
@@ -54,8 +58,14 @@ def check_restart_changes(checkpoint_deck_text: str, deck) -> list[str]:
 
 
 def _with_defaults(raw, schema):
-    """The checkpoint's resolved deck with today's defaults filled in; as stored when today's
-    schema no longer accepts it (a key since removed), so the comparison then names that key."""
+    """The checkpoint's resolved deck with today's defaults filled in (or, for a key whose
+    default changed the physics, what runs before it had); as stored when today's schema no
+    longer accepts it (a key since removed), so the comparison then names that key."""
+    for material in (raw.get("materials") or {}).values() if isinstance(raw, dict) else ():
+        eos = material.get("eos") if isinstance(material, dict) else None
+        module = EOS_MODULES.get(eos.get("type")) if isinstance(eos, dict) else None
+        for key, before in getattr(module, "BEFORE_KEYS", {}).items():
+            eos.setdefault(key, before)
     try:
         return schema.model_validate(raw).model_dump(mode="json")
     except pydantic.ValidationError:

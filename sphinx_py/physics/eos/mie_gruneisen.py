@@ -146,6 +146,10 @@ class MieGruneisenDeck(BaseModel):
 
 
 DECK_MODEL = MieGruneisenDeck
+# What a deck without a key got before the key existed (config/restart.py): the checkpoint of a
+# run from before the expanded branch (0b92b9f) has no `expansion`, and ran the linear form, not
+# today's default; restarting it under the default would change its physics mid-run.
+BEFORE_KEYS = {"expansion": {"alpha": 0.0, "beta": 0.0}}
 
 
 def parameters(deck: MieGruneisenDeck) -> np.ndarray:
