@@ -114,10 +114,39 @@ def test_synthetic_cloud_has_the_numbers_it_was_built_with(tmp_path):
     dz = (front - 0.2) / debris.AXIS_BINS
     column = np.sum(prof["bulk_density_g_cc"]) * math.pi * 0.06 ** 2 * dz
     assert column == pytest.approx(res["cloud_mass_g"], rel=1e-6)
+    # the column by radius: the whole column lies within r = 0.02 cm < h, so a cylinder of
+    # k h holds the same mass in the same bins and its bulk density falls as 1/k^2
+    by_radius = prof["bulk_density_by_radius"]
+    assert [c["radius_cm"] for c in by_radius] == pytest.approx([0.06, 0.12, 0.24, 0.48])
+    assert by_radius[0]["median_bulk_density_g_cc"] == pytest.approx(np.median(prof["bulk_density_g_cc"]))
+    assert by_radius[2]["median_bulk_density_g_cc"] == pytest.approx(
+        by_radius[0]["median_bulk_density_g_cc"] / 16)
     # the hole: shield rows at r = (i + 1/2) 0.025 cm; those below 0.6 cm moved away, so the
     # innermost remaining row is at 0.6125 cm
     assert res["shield_hole_diameter_cm"] == pytest.approx(2 * 0.6125)
     assert "hull_perforated" not in res
+
+
+def test_mass_front_reports_the_state_of_the_foremost_mass(tmp_path):
+    """The foremost 1% of the cloud made a vapour shell (phase 2, 0.01 g/cm^3, 20 MJ/kg) ahead
+    of a liquid cloud: the front's state says so, by mass."""
+    deck = deck_of(tmp_path)
+    columns, attrs, body = synthetic(deck, phase_of_cloud=1)
+    proj = np.where(body == 0)[0]
+    z, m = columns["x"][:, 1], columns["m"]
+    order = proj[np.argsort(-z[proj])]
+    head = order[:np.searchsorted(np.cumsum(m[order]), 0.01 * np.sum(m[proj])) + 1]
+    columns["rho"] = columns["rho"].copy()
+    columns["rho"][head] = 0.01
+    columns["u"] = np.full(len(z), 0.01)          # code units 1e8 J/kg: 1 MJ/kg
+    columns["u"][head] = 0.2
+    columns["phase"][head] = 2
+    res = debris.analyse(columns, attrs, deck)
+    assert res["mass_front_density_g_cc"] == pytest.approx(0.01)
+    assert res["mass_front_specific_energy_mj_kg"] == pytest.approx(20.0)
+    assert res["mass_front_phase_fractions"] == pytest.approx(
+        {"solid": 0.0, "liquid": 0.0, "vapour": 1.0})
+    assert "its mass fractions solid/liquid/vapour" in debris.table(res)
 
 
 def test_intact_shield_and_hull_and_a_perforated_hull(tmp_path):

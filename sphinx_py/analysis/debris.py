@@ -17,7 +17,8 @@ reported in km/s):
                  over the cloud particles within one (median) smoothing length of the front,
                  so that one stray particle does not set it; and the mass front: where the
                  foremost 1% of the cloud's mass begins, and that mass's mean v_zeta (what a
-                 radiograph's visible front measures rather than one particle, mass_front);
+                 radiograph's visible front measures rather than one particle, mass_front),
+                 with that mass's median density, specific energy and phase fractions;
   max speed      the largest |v| in the cloud (one particle: the seed's "maximum velocity");
   extent         axial (zeta_max - zeta_min) and radial (max distance from the axis);
   mass           per material and per phase (solid, liquid, vapour: physics/thermal.py codes)
@@ -176,6 +177,25 @@ def axis_profile(zeta, r, rho, vz, m, r_band, nbins=AXIS_BINS, ring_mass=False) 
             "slope_per_us": slope, "intercept_km_s": intercept, "r2": r2}
 
 
+COLUMN_RADII = (1, 2, 4, 8)   # multiples of the median h: the column's bulk density by radius
+
+
+def column_by_radius(zeta, r, m, h_band, multiples=COLUMN_RADII, nbins=AXIS_BINS) -> list:
+    """The axis column's median bulk density (r-z ring masses) in cylinders of radius k h_band.
+    The column of a debris cloud is a thread a few rings thick, so its bulk density depends on
+    the cylinder's radius, and a radius of one h shrinks with the resolution: the profile lets a
+    column be compared at a fixed physical radius (WS-12: 0.35 g/cm^3 at r < h = 0.019 cm,
+    0.014 at 0.15 cm, 16 us; docs/impacts.md)."""
+    out = []
+    for k in multiples:
+        prof = axis_profile(zeta, r, np.ones_like(m), np.zeros_like(m), m, k * h_band,
+                            nbins, ring_mass=True)
+        bulk = prof["bulk_density_g_cc"]
+        out.append({"radius_cm": k * h_band,
+                    "median_bulk_density_g_cc": float(np.median(bulk)) if bulk else None})
+    return out
+
+
 def largest_fragments(fragment_id, of_projectile, m, rho, r=None, h=None, rho0=None,
                       top=TOP_FRAGMENTS) -> list:
     """The most massive fragments of projectile particles (dust, id -1, excluded).  With r and
@@ -206,17 +226,28 @@ def largest_fragments(fragment_id, of_projectile, m, rho, r=None, h=None, rho0=N
     return out
 
 
-def mass_front(zeta, vz, m, fraction=FRONT_MASS_FRACTION) -> dict:
+def mass_front(zeta, vz, m, fraction=FRONT_MASS_FRACTION, rho=None, u=None, phase=None) -> dict:
     """The front of the foremost `fraction` of the cloud's mass: the zeta where the mass counted
     from the front reaches it, and that mass's mean axial velocity.  A flash radiograph sees the
     cloud where there is enough material to show, not its single fastest particle, so this is
-    the front to set beside one read off a radiograph (docs/impacts.md)."""
+    the front to set beside one read off a radiograph (docs/impacts.md).  With rho, u and phase
+    also the state of that mass (its median density and specific energy, its phase fractions):
+    whether the front is condensed debris or a vapour shell ahead of it (WS-12: the Sandia shot's
+    14 km/s shell against the cloud's ~10 km/s front)."""
     order = np.argsort(-zeta, kind="stable")
     cumulative = np.cumsum(m[order])
     k = int(np.searchsorted(cumulative, fraction * cumulative[-1]))
     head = order[:k + 1]
-    return {"mass_front_fraction": fraction, "mass_front_cm": float(zeta[order[k]]),
-            "mass_front_velocity_km_s": float(np.average(vz[head], weights=m[head])) * KM_S}
+    out = {"mass_front_fraction": fraction, "mass_front_cm": float(zeta[order[k]]),
+           "mass_front_velocity_km_s": float(np.average(vz[head], weights=m[head])) * KM_S}
+    if rho is not None:
+        out["mass_front_density_g_cc"] = float(np.median(rho[head]))
+    if u is not None:   # code units cm^2/us^2 = 1e8 J/kg = 100 MJ/kg
+        out["mass_front_specific_energy_mj_kg"] = 100.0 * float(np.median(u[head]))
+    if phase is not None:
+        share = np.bincount(np.asarray(phase[head], np.int64), m[head], len(PHASES)) / np.sum(m[head])
+        out["mass_front_phase_fractions"] = {name: float(f) for name, f in zip(PHASES, share)}
+    return out
 
 
 def projectile_rho0(deck, roles) -> float | None:
@@ -260,7 +291,9 @@ def analyse(columns: dict, attrs: dict, deck, bodies: Bodies | None = None) -> d
             "leading_edge_velocity_km_s": float(np.average(vz[cloud][near_front],
                                                            weights=m[cloud][near_front])) * KM_S,
             "foremost_particle_velocity_km_s": float(vz[cloud][np.argmax(zc)]) * KM_S,
-            **mass_front(zc, vz[cloud], m[cloud]),
+            **mass_front(zc, vz[cloud], m[cloud], rho=rho[cloud],
+                         u=np.asarray(columns["u"], float)[cloud] if "u" in columns else None,
+                         phase=np.asarray(columns["phase"])[cloud] if "phase" in columns else None),
             "max_speed_km_s": float(np.max(speed)) * KM_S,
             "axial_extent_cm": front - float(np.min(zc)),
             "radial_extent_cm": float(np.max(r[cloud])),
@@ -277,9 +310,12 @@ def analyse(columns: dict, attrs: dict, deck, bodies: Bodies | None = None) -> d
         result["mass_by_phase_g"] = {name: float(np.sum(m[cloud & (phase == j)]))
                                      for j, name in enumerate(PHASES)}
     if n_cloud:
+        h_band = float(np.median(h[cloud]))
         result["axis_profile"] = axis_profile(zeta[cloud], r[cloud], rho[cloud], vz[cloud],
-                                              m[cloud], float(np.median(h[cloud])),
-                                              ring_mass=geometry == "axisymmetric")
+                                              m[cloud], h_band, ring_mass=geometry == "axisymmetric")
+        if geometry == "axisymmetric":
+            result["axis_profile"]["bulk_density_by_radius"] = column_by_radius(
+                zeta[cloud], r[cloud], m[cloud], h_band)
     for role in ("shield", "hull"):
         if role in roles:
             k = roles[role]
@@ -301,6 +337,19 @@ def _f(value, fmt="{:.4g}"):
     return "-" if value is None else fmt.format(value)
 
 
+def _front_state_rows(result: dict) -> list:
+    """The state of the foremost mass (mass_front), when the snapshot had the fields for it."""
+    rows = []
+    if "mass_front_density_g_cc" in result:
+        rows.append(("  its median density, specific energy",
+                     f"{_f(result['mass_front_density_g_cc'])}, "
+                     f"{_f(result.get('mass_front_specific_energy_mj_kg'))}", "g/cm^3, MJ/kg"))
+    if "mass_front_phase_fractions" in result:
+        rows.append(("  its mass fractions solid/liquid/vapour", "/".join(
+            f"{result['mass_front_phase_fractions'][k]:.2f}" for k in PHASES), "-"))
+    return rows
+
+
 def table(result: dict) -> str:
     """The debris numbers as a printed table."""
     rows = [("time", _f(result["time_us"]), "us"),
@@ -314,6 +363,7 @@ def table(result: dict) -> str:
             (f"front of the foremost {100 * result['mass_front_fraction']:.3g}% of the mass: "
              "position, velocity", f"{_f(result['mass_front_cm'])}, "
              f"{_f(result['mass_front_velocity_km_s'])}", "cm, km/s"),
+            *_front_state_rows(result),
             ("maximum debris speed", _f(result["max_speed_km_s"]), "km/s"),
             ("axial extent", _f(result["axial_extent_cm"]), "cm"),
             ("radial extent", _f(result["radial_extent_cm"]), "cm"),
@@ -324,13 +374,18 @@ def table(result: dict) -> str:
             rows.append((f"  mass of {title} {name}", _f(value), "g"))
     prof = result.get("axis_profile")
     if prof and prof["density_g_cc"]:
-        rows += [("axis column (r < h): density min/median/max",
+        rows += [(f"axis column (r < h = {prof['r_band_cm']:.3g} cm): density min/median/max",
                   "/".join(_f(f(prof["density_g_cc"])) for f in (np.min, np.median, np.max)),
                   "g/cm^3")]
         if prof.get("bulk_density_g_cc"):
             bulk = prof["bulk_density_g_cc"]
             rows.append(("axis column: bulk density (mass / volume) min/median/max",
                          "/".join(_f(f(bulk)) for f in (np.min, np.median, np.max)), "g/cm^3"))
+        by_radius = prof.get("bulk_density_by_radius")
+        if by_radius:
+            rows.append(("  median bulk density within r = " + "/".join(
+                f"{c['radius_cm']:.3g}" for c in by_radius) + " cm",
+                "/".join(_f(c["median_bulk_density_g_cc"]) for c in by_radius), "g/cm^3"))
         rows += [("  v(zeta) line: slope, r^2",
                   f"{_f(prof['slope_per_us'])}, {_f(prof['r2'], '{:.3f}')}", "1/us, -")]
     if "shield_hole_diameter_cm" in result:
