@@ -62,6 +62,11 @@ bodies:
 physics:
   density: continuity
   smoothing: {eta: 1.3}
+  # The debris front's axis rings, spread along the hull face, have 1/40-1/100 of the hull's
+  # planar mass; by_mass heats each pair alike per unit mass, so they are not heated to
+  # 10 times the impact's energy by their half of the viscous work (the step fell 10-fold
+  # from 10.3 us with the default half; docs/impacts.md 'The step at the hull contact').
+  solid: {pair_heating: by_mass}
 integrator:
   cfl: 0.3
 # A checkpoint every 1,000 steps (a full run takes 10,000-30,000): a run stopped by the dt-collapse

@@ -44,6 +44,7 @@ class SolidPlan:
     artificial_stress: Any          # physics/solid/deck.py ArtificialStressDeck or None
     art_w_spacing: float            # W(dp) / (sigma/h^d) at the lattice spacing dp = h / eta
     xsph: float
+    mass_split: bool = False        # pair_heating "by_mass"
 
 
 @dataclass(frozen=True)
@@ -129,7 +130,7 @@ def build_plan(deck) -> Plan:
             density_product=options.stress_form == "density_product",
             artificial_stress=options.artificial_stress,
             art_w_spacing=float(kernels.KERNELS[physics.kernel].shape(1.0 / eta, ndim)),
-            xsph=options.xsph)
+            xsph=options.xsph, mass_split=options.pair_heating == "by_mass")
     summation = physics.density == "summation"
     geometry = GEOMETRY_CODES[deck.domain.geometry]
     plan = Plan(

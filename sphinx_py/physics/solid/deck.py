@@ -29,6 +29,13 @@ class SolidDeck(BaseModel):
             "eq. 8 (physics/solid/forces.py); default density_product when a material has a "
             "solid EOS, seed in gas scenes (r-z gas runs this pass; the planar gas pass uses the "
             "seed's form)"))
+    pair_heating: Literal["half", "by_mass"] = Field("half", description=(
+        "how the pair work of the viscosity and artificial stress heats the two particles: "
+        "half = half the pair's energy to each (Monaghan 1992), which heats a light particle "
+        "per unit mass by its heavy partner's mass; by_mass = in proportion to their masses, "
+        "so both gain the same specific energy (an r-z ring that has moved far off the axis, "
+        "pressed against a dense body: docs/impacts.md 'The step at the hull contact'); "
+        "either way total energy is conserved"))
     gradient_correction: Literal["off", "strain_rate", "linear", "quadratic"] = Field(
         "strain_rate", description=(
             "corrected SPH gradients (physics/gradient_correction.py): strain_rate = the "

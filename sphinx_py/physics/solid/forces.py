@@ -21,6 +21,16 @@ R_art holds Monaghan's artificial stress per particle, already divided by rho^2,
 f = W(r)/W(dp) is shape(r/h_ij)/art_w_spacing.  alpha_visc holds the viscosity switch's
 per-particle alpha (physics/viscosity.py), the pair using its mean.
 
+Pair heating (`physics.solid.pair_heating`).  The halves above give each particle of a pair half
+the pair's dissipated energy, m_i m_j Pi_ij v_ij . grad W, so i's specific heating scales with
+its partner's mass m_j.  With `by_mass` the halves become m_i/(m_i + m_j) for i and
+m_j/(m_i + m_j) for j (planar masses; the shares still add up to one, so energy stays
+conserved), and both gain m_i m_j/(m_i + m_j) Pi_ij v_ij . grad W per unit mass.  Why: in r-z
+a ring from near the axis that is thrown far outward keeps its small ring mass, so its planar
+mass falls as 1/r; in WS-12 the debris front's axis rings spread along the hull face with 1/40
+of their hull neighbours' planar mass, and their half of the viscous work of those pairs took
+them to 240-690 MJ/kg (the impact brings 50) and set the step (docs/impacts.md).
+
 Gradient correction (physics/gradient_correction.py): "strain_rate" renormalises the velocity
 gradient after the loop, L <- L M^-1; "linear"/"quadratic" use the least-squares operators B in
 the T terms, g_i = w_hat B_i p((x_j - x_i)/h_i) for T_i and g_j = -w_hat B_j p((x_i - x_j)/h_j)
@@ -36,7 +46,7 @@ tensor components: physics/solid/layout.py.
 
 Specialised loops (DESIGN.md rule 4, issue 12).  `stress_pass(...)` builds one compiled loop per
 combination of the options that shape the loop (dimension, r-z, gradient mode, artificial
-stress): they are constants of a closure, which Numba freezes at compile time, so the k/l loops
+stress, pair heating): they are constants of a closure, which Numba freezes at compile time, so the k/l loops
 have a constant trip count and unroll, a pair's vectors are scalars (`_pick`) rather than scratch
 arrays, and i's sums stay in registers over i's run of pairs.  The stress form and the viscosity
 switch stay run-time flags (one branch each, the same way for every pair of a run, so always
@@ -184,10 +194,11 @@ def full_symmetric(R_art, ndim, R):
 _VARIANTS: dict = {}
 
 
-def stress_pass(ndim: int, rz: bool, mode: int, art: bool):
+def stress_pass(ndim: int, rz: bool, mode: int, art: bool, split: bool = False):
     """The compiled force pass of one combination of options (built once, then cached here and
-    on disk); its arguments are those of `_make`'s kernel."""
-    key = (int(ndim), bool(rz), int(mode), bool(art), FASTMATH)
+    on disk); its arguments are those of `_make`'s kernel.  `split`: the pair heating by mass
+    (a compiled option, so that the default variant is the loop as it was, bit for bit)."""
+    key = (int(ndim), bool(rz), int(mode), bool(art), bool(split), FASTMATH)
     if key not in _VARIANTS:
         _VARIANTS[key] = _make(*key)
     return _VARIANTS[key]
@@ -198,7 +209,7 @@ def variant_keys():
     return sorted(_VARIANTS)
 
 
-def _make(NDIM, RZ, MODE, ART, FAST):
+def _make(NDIM, RZ, MODE, ART, SPLIT, FAST):
     """Build the pair loop for constant options (module docstring; capital names are frozen)."""
     OPS = MODE >= LINEAR
     RENORM = MODE == STRAIN_RATE
@@ -211,7 +222,8 @@ def _make(NDIM, RZ, MODE, ART, FAST):
         """Accelerations (eq. 8), energy rates (eq. 10), continuity rates, max |mu_ij| and the
         velocity gradient L^ab = sum_j m_j/rho_j (v_j^a - v_i^a) dW_ij/dx_i^b (eqs. 11, 14) of
         the owned particles; R_art and B are read only when their option is on, alpha_visc
-        (the switch) when it is not empty."""
+        (the switch) when it is not empty.  SPLIT shares the pair work of the viscosity and
+        artificial stress by mass rather than half and half (module docstring)."""
         n = x.shape[0]
         inv_h, norm = kernel_scales(h, sigma, NDIM)
         if RZ:
@@ -308,6 +320,12 @@ def _make(NDIM, RZ, MODE, ART, FAST):
             fn = 0.0
             if ART:
                 fn = (shape(kid, r / hij, NDIM) / art_w_spacing) ** art_exponent
+            # i's and j's shares of the pair work of the viscosity and artificial stress:
+            # half each, or by (planar) mass, so that both are heated alike per unit mass
+            share_i = share_j = 0.5
+            if SPLIT:
+                share_i = mp[i] / (mp[i] + mp[j])
+                share_j = mp[j] / (mp[j] + mp[i])
             # r-z ring weights: the pair force between rings i and j is
             # 2 pi m'_i m'_j [r_i T_i + r_j T_j + r_ij X] . grad W, X the viscosity and
             # artificial stress, with signed r (an axis ghost has r < 0)
@@ -351,18 +369,18 @@ def _make(NDIM, RZ, MODE, ART, FAST):
                     # sign: axial momentum is exact (physics/axisymmetric.py, "Axial momentum")
                     fa = wi_j * tj - ti + xi * extra
                     fb = wj_i * ti - tj + xj * extra   # g is odd in (i, j): the same form
-                    work_i += wk * (ti + 0.5 * xi * extra)
-                    work_j += wk * (tj + 0.5 * xj * extra)
+                    work_i += wk * (ti + share_i * xi * extra)
+                    work_j += wk * (tj + share_j * xj * extra)
                 elif RZ:
                     fa = ti + wi_j * tj + xi * extra
                     fb = wj_i * ti + tj + xj * extra
-                    work_i += wk * (ti + 0.5 * xi * extra)
-                    work_j += wk * (tj + 0.5 * xj * extra)
+                    work_i += wk * (ti + share_i * xi * extra)
+                    work_j += wk * (tj + share_j * xj * extra)
                 else:   # the weights are 1: the same bits without the multiplies
                     fa = ti + tj + extra
                     fb = fa
-                    work_i += wk * (ti + 0.5 * extra)
-                    work_j += wk * (tj + 0.5 * extra)
+                    work_i += wk * (ti + share_i * extra)
+                    work_j += wk * (tj + share_j * extra)
                 if k == 0:
                     fa0, fb0 = fa, fb
                 elif k == 1:

@@ -11,7 +11,7 @@ from .xsph import xsph_velocity
 
 # the decoded options of the solid pass, by the names of plan.py's SolidPlan
 OPTIONS = ("gradient_correction", "density_product", "artificial_stress", "art_w_spacing",
-           "xsph")
+           "xsph", "mass_split")
 
 
 class SolidForces:
@@ -21,11 +21,12 @@ class SolidForces:
     on; the solid options as decoded once (OPTIONS): `gradient_correction` the mode (off,
     strain_rate, linear, quadratic), `density_product` the stress form, `artificial_stress` its
     deck section or None, `art_w_spacing` the kernel's shape at the lattice spacing, `xsph` its
-    epsilon (0: off)."""
+    epsilon (0: off), `mass_split` the pair heating by mass (physics.solid.pair_heating)."""
 
     def __init__(self, *, ndim: int, geometry: int, kid: int, sigma: float, viscosity,
                  switch: bool, gradient_correction: str, density_product: bool,
-                 artificial_stress, art_w_spacing: float, xsph: float):
+                 artificial_stress, art_w_spacing: float, xsph: float,
+                 mass_split: bool = False):
         self.geometry = geometry
         self.switch = switch
         self.operators = MODES[gradient_correction] >= MODES["linear"]
@@ -33,7 +34,7 @@ class SolidForces:
         self.xsph = xsph
         self.kid, self.sigma = kid, sigma
         self.kernel = stress_pass(ndim, geometry == AXISYMMETRIC, MODES[gradient_correction],
-                                  artificial_stress is not None)
+                                  artificial_stress is not None, mass_split)
         self.constants = (kid, sigma, viscosity.alpha, viscosity.beta, viscosity.epsilon,
                           artificial_stress.exponent if artificial_stress is not None else 0.0,
                           art_w_spacing, density_product)
