@@ -79,3 +79,19 @@ def test_deck_reference_defaults_in_the_unit_of_the_text():
     dt_min = next(line for line in text.splitlines() if line.startswith("| `dt_min`"))
     assert "`1e-12 us`" in dt_min
     assert Deck.model_fields["physics"].default.smoothing.eta == 1.2
+
+
+@pytest.mark.unit
+def test_unquoted_on_off_yes_no_are_words_as_in_yaml_1_2(tmp_path):
+    """YAML 1.1 reads off/on/yes/no as booleans; a deck's word-valued keys take them as words
+    (`gradient_correction: off` was refused as "False"), and true/false stay booleans."""
+    from sphinx_py.config.deck_file import parse
+    from sphinx_py.config.loader import load_deck
+    assert parse("a: off\nb: on\nc: yes\nd: no\ne: true\nf: False", "text") == \
+        {"a": "off", "b": "on", "c": "yes", "d": "no", "e": True, "f": False}
+    source = (DECKS / "taylor_anvil_epp_rz.yaml").read_text()
+    deck_path = tmp_path / "deck.yaml"
+    deck_path.write_text(source.replace("physics:\n", "physics:\n  solid: {gradient_correction: off}\n", 1)
+                         .replace("run:\n", "run:\n  progress: off\n", 1))
+    deck = load_deck(deck_path)
+    assert deck.physics.solid.gradient_correction == "off" and deck.run.progress == "off"

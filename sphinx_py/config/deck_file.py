@@ -8,6 +8,7 @@ before anything slow can happen: a FIFO would block `open()` for ever, and a YAM
 from __future__ import annotations
 
 import os
+import re
 import stat
 from pathlib import Path
 
@@ -86,6 +87,16 @@ class _DeckLoader(yaml.SafeLoader):
                     raise _Refusal(f"duplicate key '{key}' (line {line}, first given on "
                                         f"line {first}); YAML would silently keep the last")
         return super().construct_mapping(node, deep)
+
+
+# Booleans as YAML 1.2 has them, true and false only: YAML 1.1 (PyYAML's default) also reads
+# on/off/yes/no/y/n as booleans, so `gradient_correction: off` arrived as False and was refused
+# as "False" for a key whose choices are words.  Boolean keys still accept those words (pydantic).
+_DeckLoader.yaml_implicit_resolvers = {
+    first: [(tag, pattern) for tag, pattern in resolvers if tag != "tag:yaml.org,2002:bool"]
+    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()}
+_DeckLoader.add_implicit_resolver("tag:yaml.org,2002:bool",
+                                  re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF"))
 
 
 def parse(text: str, what: str):
