@@ -169,6 +169,19 @@ def _products(ndim, p0, p1, p2):
     return p0 * p0, p0 * p1, p0 * p2, p1 * p1, p1 * p2, p2 * p2
 
 
+@nb.njit(cache=True, inline="always")
+def _power(f, n):
+    """f^n of the artificial stress: two squarings for the usual n = 4 (the deck default and
+    every bundled deck's), pow otherwise.  The pow call cost 14-16 ns per pair, a quarter of
+    the 2D and 3D passes with artificial stress (issue 17, docs/performance.md); the squarings
+    round differently from pow (at the last bit of f^n).  n is the same for every pair, so the
+    test is always predicted."""
+    if n == 4.0:
+        f2 = f * f
+        return f2 * f2
+    return f ** n
+
+
 @nb.njit(cache=True, fastmath=FASTMATH)
 def stress_over_density(S, p, rho, ndim, density_product, T):
     """T_i = (S_i - P_i I)/rho_i^2, or /rho_i in the density-product form (then /rho_j per pair),
@@ -252,7 +265,9 @@ def _make(NDIM, RZ, MODE, ART, SPLIT, FAST):
         L00 = L01 = L02 = L10 = L11 = L12 = L20 = L21 = L22 = 0.0   # grad_v of i
         M00 = M01 = M02 = M10 = M11 = M12 = M20 = M21 = M22 = 0.0   # M of i
         for q in range(pair_i.size):
-            i, j = pair_i[q], pair_j[q]
+            # unsigned rows: Numba wraps a negative signed index round, a test and a select at
+            # each of the pair's ~40 array accesses, and row numbers are never negative
+            i, j = np.uint32(pair_i[q]), np.uint32(pair_j[q])
             if i != cur:
                 if cur >= 0:
                     _store(a, du, drho, mu_max, cur, NDIM, ai0, ai1, ai2, du_i, drho_i, mu_i)
@@ -319,7 +334,7 @@ def _make(NDIM, RZ, MODE, ART, SPLIT, FAST):
                                      alpha_visc[j] if SWITCH else 0.0)
             fn = 0.0
             if ART:
-                fn = (shape(kid, r / hij, NDIM) / art_w_spacing) ** art_exponent
+                fn = _power(shape(kid, r / hij, NDIM) / art_w_spacing, art_exponent)
             # i's and j's shares of the pair work of the viscosity and artificial stress:
             # half each, or by (planar) mass, so that both are heated alike per unit mass
             share_i = share_j = 0.5
