@@ -14,7 +14,8 @@ strength or fracture model, SPH kernel or option value is warmed as soon as it i
     that carries the model's constants;
   - the solid force pass in every compiled variant (physics/solid/forces.py): 1D, 2D, r-z and
     3D, each value of physics.solid.gradient_correction, with and without artificial stress;
-    the stress form and the viscosity switch (run-time flags of the pass) taken in turn; XSPH.
+    the stress form and the viscosity switch (run-time flags of the pass) taken in turn; XSPH;
+    physics.solid.pair_heating by_mass in the WS decks' variant only (r-z, strain_rate).
 `python -m sphinx_py.warmup --list` prints the scenes, `--check` validates their decks only.
 """
 from __future__ import annotations
@@ -162,6 +163,13 @@ def solid_scenes():
     yield "solid xsph", dict(ndim=2, velocity="0.2 km/s",
                              material=_solid(entry, strength={"type": "elastic_plastic"}),
                              physics={"solid": {"xsph": 0.5}})
+    # pair_heating by_mass is a compiled option too; warmed only in the combination of the
+    # decks that use it (r-z, strain_rate, no artificial stress: the WS decks), not in all 32
+    yield ("solid 2d axisymmetric strain_rate pair_heating by_mass",
+           dict(ndim=2, geometry="axisymmetric", velocity="0.2 km/s",
+                material=_solid(entry, strength={"type": "elastic_plastic"}),
+                physics={"solid": {"gradient_correction": "strain_rate",
+                                   "pair_heating": "by_mass"}}))
 
 
 def scenes(folder: Path):

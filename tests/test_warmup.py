@@ -39,8 +39,9 @@ def test_every_registered_model_and_solid_variant_has_a_scene():
     corrections = SolidDeck.model_fields["gradient_correction"].annotation.__args__
     solid = [label for label in labels if label.startswith("solid ")]
     # the compiled variants of physics/solid/forces.py: 1D, 2D, r-z, 3D x gradient correction
-    # x artificial stress, and XSPH
-    assert len(solid) == 4 * len(corrections) * 2 + 1
+    # x artificial stress, XSPH, and pair_heating by_mass in the WS decks' variant
+    assert len(solid) == 4 * len(corrections) * 2 + 2
+    assert any("by_mass" in label for label in solid)
     for shape in ("1d planar", "2d planar", "2d axisymmetric", "3d planar"):
         for correction in corrections:
             for art in ("", " art"):
