@@ -1,8 +1,9 @@
 """CPU time of the solid force pass alone and of a whole step, per stored pair, on a bench problem.
 
     python scripts/force_pass_cost.py taylor3d small [calls]
+    python scripts/force_pass_cost.py decks/bench/pysph_impact_3d.yaml 5 [calls]
 
-After the problem's warm-up steps (benchmark/measure.Scene, the driver's own set-up) the force
+(a deck file: the second argument is the number of warm-up steps).  After the warm-up steps (benchmark/measure.Scene, the driver's own set-up) the force
 pass (Rates._solid_forces) runs `calls` times in each of 3 blocks on the same state; it prints
 the CPU ns per stored pair of the fastest and the middle block, then the CPU time of 5 whole
 steps.  CPU time, not wall: on a shared machine descheduling does not count (docs/performance.md).
@@ -16,9 +17,14 @@ from sphinx_py.parallel.comm import Communicator
 
 name, size = sys.argv[1], sys.argv[2]
 calls = int(sys.argv[3]) if len(sys.argv) > 3 else 20
-problem, sz = PROBLEMS[name], SIZES[size]
-scene = Scene(problem.deck(sz), Communicator())
-scene.run(sz.warmup)
+if name.endswith(".yaml"):
+    from sphinx_py.config.loader import load_deck
+    scene = Scene(load_deck(name), Communicator())
+    scene.run(int(size))
+else:
+    problem, sz = PROBLEMS[name], SIZES[size]
+    scene = Scene(problem.deck(sz), Communicator())
+    scene.run(sz.warmup)
 r, p = scene.rates, scene.particles
 pi, pj = r.pair_i, r.pair_j
 r._solid_forces(p, pi, pj)
