@@ -340,7 +340,7 @@ def _make(NDIM, RZ, MODE, ART, SPLIT, FAST):
             share_i = share_j = 0.5
             if SPLIT:
                 share_i = mp[i] / (mp[i] + mp[j])
-                share_j = mp[j] / (mp[j] + mp[i])
+                share_j = 1.0 - share_i   # the shares add up to one: no second division
             # r-z ring weights: the pair force between rings i and j is
             # 2 pi m'_i m'_j [r_i T_i + r_j T_j + r_ij X] . grad W, X the viscosity and
             # artificial stress, with signed r (an axis ghost has r < 0)
