@@ -60,6 +60,31 @@ def test_kept_pairs_are_the_fresh_set_until_the_test_fails():
     assert not verlet.still_complete(rows, SUPPORT, comm)
 
 
+@pytest.mark.parametrize("ndim", [1, 2, 3])
+def test_kept_pairs_filter_to_the_brute_force_set_in_every_dimension(ndim):
+    """The filter's loop per dimension, with ghost rows and a few large reaches: after a move
+    within the skin, the kept pairs are brute_force_pairs of the new positions (no ghost-ghost
+    pair, each pair once)."""
+    from sphinx_py.neighbours.cell_list import brute_force_pairs
+    rng = np.random.default_rng(20 + ndim)
+    n, n_owned, skin = 600, 450, 0.2
+    x = rng.random((n, ndim))
+    h = np.full(n, 0.7 * n ** (-1.0 / ndim)) * rng.uniform(1.0, 1.3, n)
+    h[rng.choice(n, 6, replace=False)] *= 8.0
+    verlet = VerletPairs(skin)
+    cand = PairList().build(x, verlet.grow * h, n_owned, SUPPORT)
+    moved = x + rng.normal(scale=0.02 * h.min(), size=x.shape)
+    kept = verlet_filter(verlet, cand, moved, h)
+    assert len(kept) == len(set(kept)) and len(kept) < len(cand[0])
+    assert set(kept) == brute_force_pairs(moved, h, n_owned, SUPPORT)
+
+
+def verlet_filter(verlet, cand, x, h):
+    rows = _Rows(x, h)
+    verlet.keep(rows, *cand)
+    return [(min(a, b), max(a, b)) for a, b in zip(*(p.tolist() for p in verlet.active(x, h, SUPPORT)))]
+
+
 def _rod(skin, deterministic, comm=None, steps=14):
     """taylor3d at about 1,000 particles, at 3 km/s onto its wall, a few steps."""
     raw = taylor3d_raw(1.0 / 64.0)

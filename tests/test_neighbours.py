@@ -103,6 +103,50 @@ def test_few_large_h_among_many_small(ndim):
 
 
 @pytest.mark.parametrize("ndim", [1, 2, 3])
+def test_large_reaches_among_owned_and_ghost_rows(ndim):
+    """Particles with h 5-20 times the others' search all around (their own loop); among ghost
+    rows too, where a large ghost takes only its owned partners, and with ties of large reaches
+    (every third large one shares its h with another)."""
+    rng = np.random.default_rng(40 + ndim)
+    n = 700
+    x = rng.random((n, ndim))
+    h = np.full(n, 0.6 * n ** (-1.0 / ndim))
+    big = rng.choice(n, 12, replace=False)
+    h[big] *= rng.uniform(5.0, 20.0, len(big))
+    h[big[::3]] = h[big[1::3]][: len(big[::3])]
+    for n_owned in (n, 450, 1):
+        found = check(x, h, n_owned)
+        owned_big = [b for b in big if b < n_owned]
+        for b in owned_big:   # a real test: each large owned particle has many pairs
+            assert sum(1 for pair in found if b in pair) > 10
+
+
+@pytest.mark.parametrize("ndim", [1, 2, 3])
+def test_lattice_far_from_the_origin(ndim):
+    """Dyadic lattice 2^20 away from the origin: distances of exactly the reach stay exact, and
+    rows of cells beyond the reach are skipped with a margin that holds at large coordinates."""
+    steps = {1: 30, 2: 14, 3: 8}[ndim]
+    grid = np.stack(np.meshgrid(*[np.arange(steps)] * ndim, indexing="ij"), -1).reshape(-1, ndim)
+    x = grid * 0.125 + 2.0 ** 20
+    h = np.full(len(x), 0.375)
+    h[::3] = 0.75
+    found = check(x, h, len(x) * 2 // 3)
+    assert len(found) > 5 * len(x)
+
+
+def test_pair_order_does_not_depend_on_the_starting_capacity():
+    """A full list counts on and is searched again in larger storage: the pairs and their order
+    are those of a list that had room from the start."""
+    rng = np.random.default_rng(13)
+    x = rng.random((2000, 3))
+    h = 0.6 * 2000 ** (-1.0 / 3.0) * 10.0 ** (0.5 * rng.random(2000))
+    roomy = [a.copy() for a in PairList(10 ** 6).build(x, h, 1500, SUPPORT)]
+    for capacity in (1, 1000, len(roomy[0]) - 1, len(roomy[0])):
+        tight = PairList(capacity).build(x, h, 1500, SUPPORT)
+        assert np.array_equal(tight[0], roomy[0]) and np.array_equal(tight[1], roomy[1])
+
+
+@pytest.mark.parametrize("ndim", [1, 2, 3])
 def test_clustered_points_with_far_outliers(ndim):
     """Sparse space: two dense clusters and outliers hundreds of cluster sizes away."""
     rng = np.random.default_rng(ndim)

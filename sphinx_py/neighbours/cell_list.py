@@ -7,11 +7,27 @@ support * h_i, so cells are sized by the median h and a few particles with a lar
 rarefied centre of a blast) cost only their own search, not a coarse grid for everyone.  The
 grid is dense but capped at about four cells per particle: sparse scenes get larger cells.
 A pair found from both sides is kept once, from its lower index.
+
+The candidate loop is most of the cost (3D: some 3 candidates per stored pair, in runs of about
+5 along a row of cells), so it is kept short: positions one array per axis, no branch on the
+test (each candidate is written at the end of the list, which moves on only if it passes),
+unsigned indices (no negative-index wraparound), and the rare cases (a particle beyond the common
+reach, a list that is full) in loops of their own.  Rows of cells that lie wholly beyond the
+reach are skipped.  None of this changes which pairs are listed or their order.
 """
 from __future__ import annotations
 
 import numba as nb
 import numpy as np
+
+
+# Row indices of a pair in 4 bytes each: the pair list is the largest array of a 3D run (some
+# 40 stored pairs a particle), and a rank holds far fewer than 2^31 rows.
+PAIR_INDEX = np.int32
+
+
+OWNED, SMALL = np.uint8(1), np.uint8(2)   # a candidate's flags in _fill_pairs: owned, within
+                                          # the common reach
 
 
 @nb.njit(cache=True, inline="always")
@@ -20,14 +36,28 @@ def _cell(x, lower, side, dims):
     return min(int((x - lower) / side), dims - 1)
 
 
+@nb.njit(cache=True, inline="always")
+def _gap2(c, c_s, lower, side, x_s):
+    """Squared gap along one axis between x_s (in cell c_s) and cell c, 0 for c_s itself."""
+    if c < c_s:
+        g = x_s - (lower + (c + 1) * side)
+    elif c > c_s:
+        g = (lower + c * side) - x_s
+    else:
+        return 0.0
+    return g * g if g > 0.0 else 0.0
+
+
 @nb.njit(cache=True)
 def _fill_pairs(x, h, n_owned, support, side, common_reach, max_cells, pair_i, pair_j):
     n, ndim = x.shape
     capacity = pair_i.size
     if n == 0:
         return 0, 0
-    lower = np.empty(ndim)
-    upper = np.empty(ndim)
+    # the grid has three axes whatever ndim: the missing ones are one cell wide, so a single
+    # pair of row loops below serves 1D, 2D and 3D
+    lower = np.zeros(3)
+    upper = np.zeros(3)
     for k in range(ndim):
         lower[k] = x[0, k]
         upper[k] = x[0, k]
@@ -43,7 +73,7 @@ def _fill_pairs(x, h, n_owned, support, side, common_reach, max_cells, pair_i, p
         return -1 - n, 0
     # a dense grid of at most max_cells cells: sparse scenes get larger cells, never a huge grid;
     # each pass grows the cells by at least 1.25, so a finite extent ends this in a few passes
-    dims = np.empty(ndim, np.int64)
+    dims = np.ones(3, np.int64)
     while True:
         cells = 1.0  # counted in floating point: a far outlier must not overflow int64
         for k in range(ndim):
@@ -52,41 +82,42 @@ def _fill_pairs(x, h, n_owned, support, side, common_reach, max_cells, pair_i, p
             break
         side *= max(1.25, (cells / max_cells) ** (1.0 / ndim))
     total = 1
+    scale = 0.0
     for k in range(ndim):
         dims[k] = int((upper[k] - lower[k]) / side) + 1
         total *= dims[k]
+        scale = max(scale, abs(lower[k]), abs(upper[k]))
     keys = np.empty(n, np.int64)
-    counts = np.zeros(total + 1, np.int64)
+    # counts[c] ends as the first cell-sorted place of cell c (and counts[total] = n): each
+    # cell counted two places up, summed, then each placement moves its cell's start one up
+    counts = np.zeros(total + 2, np.int64)
     for i in range(n):
         key = 0
         for k in range(ndim - 1, -1, -1):
             key = key * dims[k] + _cell(x[i, k], lower[k], side, dims[k])
         keys[i] = key
-        counts[key + 1] += 1
+        counts[key + 2] += 1
     for c in range(total):
-        counts[c + 1] += counts[c]
-    start = counts[:-1].copy()
-    order = np.empty(n, np.int64)
+        counts[c + 2] += counts[c + 1]
+    order = np.empty(n, PAIR_INDEX)
     for i in range(n):
-        order[start[keys[i]]] = i
-        start[keys[i]] += 1
-    # positions and reaches copied into cell order: the candidate loop then reads memory in
-    # sequence, whatever the order of the particles themselves
-    xs = np.empty((n, ndim))
+        order[counts[keys[i] + 1]] = i
+        counts[keys[i] + 1] += 1
+    # positions (one contiguous array per axis), reaches and flags in cell order: the candidate
+    # loop then reads memory in sequence, whatever the order of the particles
+    xs = np.empty((ndim, n))
     reach = np.empty(n)
-    owned = np.empty(n, np.bool_)
+    flags = np.empty(n, np.uint8)   # OWNED | SMALL (within the common reach)
     slot = keys   # the keys are done with: reused as each row's place in cell order
     for s in range(n):
         i = order[s]
         slot[i] = s
         reach[s] = support * h[i]
-        owned[s] = i < n_owned
+        flags[s] = (OWNED if i < n_owned else 0) | (SMALL if reach[s] <= common_reach else 0)
         for k in range(ndim):
-            xs[s, k] = x[i, k]
-    low = np.empty(ndim, np.int64)
-    high = np.empty(ndim, np.int64)
-    cell = np.empty(ndim, np.int64)
-    cs = np.empty(ndim, np.int64)
+            xs[k, s] = x[i, k]
+    x_0, x_1, x_2 = xs[0], xs[min(1, ndim - 1)], xs[min(2, ndim - 1)]
+    dims_x, dims_y, dims_z = dims[0], dims[1], dims[2]
     count = 0
     # Particles are visited in row order, not cell order: a particle's pairs come out together
     # and in row order, so that when the rows follow a space-filling curve (driver.py,
@@ -96,63 +127,122 @@ def _fill_pairs(x, h, n_owned, support, side, common_reach, max_cells, pair_i, p
     for here in range(n):
         s = slot[here]
         reach_s = reach[s]
-        for k in range(ndim):   # s's cell, by the arithmetic of its key above
-            cs[k] = _cell(xs[s, k], lower[k], side, dims[k])
+        owned_s = (flags[s] & OWNED) != 0
+        # in the hot loop below, the flags a candidate needs: within the common reach (a larger
+        # one takes the pair in its own search), and owned if s is not
+        want = SMALL if owned_s else SMALL | OWNED
+        s_x, s_y, s_z = x_0[s], x_1[s], x_2[s]   # s_y, s_z unused below 2D, 3D
+        cx = _cell(s_x, lower[0], side, dims_x)   # s's cell, by the arithmetic of its key
+        cy = _cell(s_y, lower[1], side, dims_y) if ndim > 1 else 0
+        cz = _cell(s_z, lower[2], side, dims_z) if ndim > 2 else 0
         # Particles within the common reach look only forward (cell-sorted order): each pair of
         # two such particles is then tested once.  A particle with a larger reach searches all
         # around and takes every pair it is part of (with another large one, the larger reach
         # takes it, ties to the lower index), so nothing is missed and nothing counted twice.
         large = reach_s > common_reach
-        span = int(max(reach_s, common_reach) / side)
-        if span * side < max(reach_s, common_reach):
+        outer = max(reach_s, common_reach)   # no pair s takes is longer
+        span = int(outer / side)
+        if span * side < outer:
             span += 1
-        own_row = 0
-        for k in range(ndim):
-            low[k] = max(cs[k] - span, 0)
-            high[k] = min(cs[k] + span, dims[k] - 1)
-            cell[k] = low[k]
-        for k in range(ndim - 1, 0, -1):
-            own_row = own_row * dims[k] + cs[k]
-        # Cells along axis 0 are consecutive keys, so each row of the search box is one
-        # contiguous run of cell-sorted particles; the odometer walks the other axes in key order.
-        while True:
-            row = 0
-            for k in range(ndim - 1, 0, -1):
-                row = row * dims[k] + cell[k]
-            first, last = counts[row * dims[0] + low[0]], counts[row * dims[0] + high[0] + 1]
-            if not large:
-                if row < own_row:
-                    first = last
-                elif row == own_row:
+        x_low, x_high = max(cx - span, 0), min(cx + span, dims_x - 1)
+        y_low, y_high = max(cy - span, 0), min(cy + span, dims_y - 1)
+        z_low, z_high = max(cz - span, 0), min(cz + span, dims_z - 1)
+        # a row of cells whose gap to s exceeds outer holds no pair: skipped.  The margin is far
+        # above the rounding of the cell edges, so no row with a pair is ever skipped
+        wide = outer * (1.0 + 1e-9) + 1e-12 * scale
+        wide2 = wide * wide
+        own_row = cz * dims_y + cy
+        first_count = count
+        # Cells along x are consecutive keys, so each row (y, z) of the search box is one
+        # contiguous run of cell-sorted particles; rows are walked in key order.  Forward only:
+        # rows before s's own start after s (a row below in z, or before in y on s's z).
+        for z in range(z_low if large else cz, z_high + 1):
+            gap2_z = _gap2(z, cz, lower[2], side, s_z)
+            for y in range(y_low if large or z > cz else cy, y_high + 1):
+                if gap2_z + _gap2(y, cy, lower[1], side, s_y) >= wide2:
+                    continue
+                row = z * dims_y + y
+                first = counts[row * dims_x + x_low]
+                last = counts[row * dims_x + x_high + 1]
+                if not large and row == own_row:
                     first = max(first, s + 1)
-            for t in range(first, last):
-                if t == s or not (owned[s] or owned[t]):
-                    continue
-                reach_t = reach[t]
-                t_large = reach_t > common_reach
-                if t_large and (not large or reach_t > reach_s or (reach_t == reach_s and t < s)):
-                    continue  # t's own search takes this pair
-                limit = max(reach_s, reach_t)
-                r2 = 0.0
-                for k in range(ndim):
-                    d = xs[s, k] - xs[t, k]
-                    r2 += d * d
-                if r2 >= limit * limit:
-                    continue
-                if count < capacity:
-                    pair_i[count] = here
-                    pair_j[count] = order[t]
-                count += 1
-            k = 1
-            while k < ndim:
-                cell[k] += 1
-                if cell[k] <= high[k]:
-                    break
-                cell[k] = low[k]
-                k += 1
-            if k >= ndim:
-                break
+                if large:
+                    count = _large_run(s, first, last, xs, reach, flags, order, pair_j, count)
+                elif count + (last - first) <= capacity:
+                    # the hot loop: no branch on the test (a third of the candidates pass):
+                    # each candidate is written at count, which moves on if it passes; unsigned
+                    # indices spare the negative-index wraparound
+                    a, b = np.uint64(first), np.uint64(last)
+                    if ndim == 3:
+                        for t in range(a, b):
+                            reach_t = reach[t]
+                            limit = max(reach_s, reach_t)
+                            d_x = s_x - x_0[t]
+                            d_y = s_y - x_1[t]
+                            d_z = s_z - x_2[t]
+                            r2 = d_x * d_x + d_y * d_y + d_z * d_z
+                            pair_j[np.uint64(count)] = order[t]
+                            count += (r2 < limit * limit) & ((flags[t] & want) == want)
+                    elif ndim == 2:
+                        for t in range(a, b):
+                            reach_t = reach[t]
+                            limit = max(reach_s, reach_t)
+                            d_x = s_x - x_0[t]
+                            d_y = s_y - x_1[t]
+                            r2 = d_x * d_x + d_y * d_y
+                            pair_j[np.uint64(count)] = order[t]
+                            count += (r2 < limit * limit) & ((flags[t] & want) == want)
+                    else:
+                        for t in range(a, b):
+                            reach_t = reach[t]
+                            limit = max(reach_s, reach_t)
+                            d_x = s_x - x_0[t]
+                            r2 = d_x * d_x
+                            pair_j[np.uint64(count)] = order[t]
+                            count += (r2 < limit * limit) & ((flags[t] & want) == want)
+                else:   # the list is full: count on, the caller grows it and searches again
+                    for t in range(first, last):
+                        reach_t = reach[t]
+                        if (flags[t] & want) != want:
+                            continue
+                        limit = max(reach_s, reach_t)
+                        r2 = 0.0
+                        for k in range(ndim):
+                            d = xs[k, s] - xs[k, t]
+                            r2 += d * d
+                        if r2 < limit * limit:
+                            if count < capacity:
+                                pair_j[count] = order[t]
+                            count += 1
+        for p in range(first_count, min(count, capacity)):
+            pair_i[p] = here
     return count, total
+
+
+@nb.njit(cache=True)
+def _large_run(s, first, last, xs, reach, flags, order, pair_j, count):
+    """The pairs of a particle beyond the common reach in one run of candidates t: all but
+    those a larger-reach t (ties: the lower index) takes in its own search."""
+    ndim = xs.shape[0]
+    capacity = pair_j.size
+    reach_s = reach[s]
+    for t in range(first, last):
+        if t == s or not ((flags[s] | flags[t]) & OWNED):
+            continue
+        reach_t = reach[t]
+        if not (flags[t] & SMALL) and (reach_t > reach_s or (reach_t == reach_s and t < s)):
+            continue  # t's own search takes this pair
+        limit = max(reach_s, reach_t)
+        r2 = 0.0
+        for k in range(ndim):
+            d = xs[k, s] - xs[k, t]
+            r2 += d * d
+        if r2 >= limit * limit:
+            continue
+        if count < capacity:
+            pair_j[count] = order[t]
+        count += 1
+    return count
 
 
 CELLS_PER_REACH = {1: 2.0, 2: 2.0, 3: 3.0}
@@ -174,11 +264,6 @@ class NonFiniteGeometry(ValueError):
         self.row = row
         super().__init__(f"row {row} has a non-finite position or a non-positive or non-finite "
                          "smoothing length: no neighbour search is possible")
-
-
-# Row indices of a pair in 4 bytes each: the pair list is the largest array of a 3D run (some
-# 40 stored pairs a particle), and a rank holds far fewer than 2^31 rows.
-PAIR_INDEX = np.int32
 
 
 class PairList:
@@ -214,9 +299,9 @@ class PairList:
             self.pair_j = np.empty_like(self.pair_i)
         self.count = count
         # what _fill_pairs allocates: per row the positions in cell order, keys (reused as
-        # the rows' places), order, reach (8 B each) and the owned flag; per grid cell the
-        # counts and starts
-        self.temporary_bytes = len(h) * (8 * ndim + 25) + 16 * cells
+        # the rows' places) and reach (8 B each), order (4 B) and the flags (1 B); per grid
+        # cell its start (8 B)
+        self.temporary_bytes = len(h) * (8 * ndim + 21) + 8 * (cells + 2)
         return self.pair_i[:count], self.pair_j[:count]
 
 
