@@ -82,7 +82,8 @@ def test_kept_pairs_filter_to_the_brute_force_set_in_every_dimension(ndim):
 def verlet_filter(verlet, cand, x, h):
     rows = _Rows(x, h)
     verlet.keep(rows, *cand)
-    return [(min(a, b), max(a, b)) for a, b in zip(*(p.tolist() for p in verlet.active(x, h, SUPPORT)))]
+    pair_i, pair_j = verlet.active(x, h, SUPPORT)
+    return [(min(a, b), max(a, b)) for a, b in zip(pair_i.tolist(), pair_j.tolist())]
 
 
 def _rod(skin, deterministic, comm=None, steps=14):

@@ -222,26 +222,40 @@ def _fill_pairs(x, h, n_owned, support, side, common_reach, max_cells, pair_i, p
 @nb.njit(cache=True)
 def _large_run(s, first, last, xs, reach, flags, order, pair_j, count):
     """The pairs of a particle beyond the common reach in one run of candidates t: all but
-    those a larger-reach t (ties: the lower index) takes in its own search."""
+    those a larger-reach t (ties: the lower index) takes in its own search.  Up to a tenth of
+    the particles take this loop (a blast's hot centre), so it is branch-free too."""
     ndim = xs.shape[0]
-    capacity = pair_j.size
-    reach_s = reach[s]
-    for t in range(first, last):
-        if t == s or not ((flags[s] | flags[t]) & OWNED):
-            continue
-        reach_t = reach[t]
-        if not (flags[t] & SMALL) and (reach_t > reach_s or (reach_t == reach_s and t < s)):
-            continue  # t's own search takes this pair
+    reach_s, flags_s, u_s = reach[s], flags[s], np.uint64(s)
+    if count + (last - first) > pair_j.size:   # the list is full: count on, store what fits
+        for t in range(first, last):
+            if t == s or not ((flags_s | flags[t]) & OWNED):
+                continue
+            reach_t = reach[t]
+            if not (flags[t] & SMALL) and (reach_t > reach_s or (reach_t == reach_s and t < s)):
+                continue  # t's own search takes this pair
+            limit = max(reach_s, reach_t)
+            r2 = 0.0
+            for k in range(ndim):
+                d = xs[k, s] - xs[k, t]
+                r2 += d * d
+            if r2 < limit * limit:
+                if count < pair_j.size:
+                    pair_j[count] = order[t]
+                count += 1
+        return count
+    for t in range(np.uint64(first), np.uint64(last)):
+        reach_t, flags_t = reach[t], flags[t]
         limit = max(reach_s, reach_t)
         r2 = 0.0
         for k in range(ndim):
-            d = xs[k, s] - xs[k, t]
+            d = xs[k, u_s] - xs[k, t]
             r2 += d * d
-        if r2 >= limit * limit:
-            continue
-        if count < capacity:
-            pair_j[count] = order[t]
-        count += 1
+        # s takes the pair unless t is large too with a larger reach (ties: the lower index)
+        mine = (((flags_t & SMALL) != 0) | (reach_t < reach_s)
+                | ((reach_t == reach_s) & (t > u_s)))
+        pair_j[np.uint64(count)] = order[t]
+        count += ((r2 < limit * limit) & mine & (t != u_s)
+                  & (((flags_s | flags_t) & OWNED) != 0))
     return count
 
 
