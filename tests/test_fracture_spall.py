@@ -20,7 +20,6 @@ from sphinx_py.parallel.comm import Communicator
 from sphinx_py.plan import build_plan
 from sphinx_py.physics.fracture import spall, void_fraction
 from sphinx_py.physics.fracture.set import degrade_failed
-from sphinx_py.physics.stress_update import longitudinal_sound_speed
 
 DECKS = Path(__file__).resolve().parents[1] / "decks"
 GPA = units.to_code("1 GPa", units.PRESSURE)
@@ -56,21 +55,6 @@ def test_spall_fail_marks_and_failed_carry_compression_only():
     # failure is for good: back in tension, no re-marking can undo it
     spall.apply(np.zeros(4), np.full(4, 2.7), spall_params("fail"), np.arange(4), damage)
     assert damage.tolist() == [1.0, 0.0, 0.0, 1.0]
-
-
-@pytest.mark.unit
-def test_failed_particles_signal_at_the_bulk_sound_speed():
-    # c_L^2 = c^2 + 4/3 (1 - D) G / rho: the shear stiffness that the force pass still sees
-    # (S removed at D = 1, scaled by 1 - D under continuous damage); aluminium-like numbers
-    c, G, rho = 0.535, 0.265, 2.70             # cm/us, Mbar, g/cm^3
-    damage = np.array([0.0, 0.5, 1.0])
-    cs = np.full(3, c)
-    longitudinal_sound_speed(cs, np.full(3, G), np.full(3, rho), 3, damage)
-    assert cs == pytest.approx([np.sqrt(c * c + 4 / 3 * G / rho),
-                                np.sqrt(c * c + 2 / 3 * G / rho), c], rel=1e-15)
-    intact = np.full(3, c)
-    longitudinal_sound_speed(intact, np.full(3, G), np.full(3, rho), 3, np.zeros(0))
-    assert intact == pytest.approx(np.full(3, cs[0]), rel=1e-15)   # no damage field: intact
 
 
 def void_params(**kw):

@@ -153,15 +153,10 @@ def elastic_energy(S, G, rho, n_owned, out):
 
 
 @nb.njit(cache=True)
-def longitudinal_sound_speed(cs, G, rho, n_owned, damage):
-    """c_L = sqrt(c_bulk^2 + 4/3 (1 - D) G / rho): the signal speed of a solid (Courant,
-    viscosity); a failed particle (D >= 1) carries no shear and signals at the bulk speed."""
-    damaged = damage.size > 0
+def longitudinal_sound_speed(cs, G, rho, n_owned):
+    """c_L = sqrt(c_bulk^2 + 4/3 G / rho): the signal speed of a solid (Courant, viscosity)."""
     for i in range(n_owned):
-        shear = G[i]
-        if damaged:
-            shear *= max(0.0, 1.0 - damage[i])
-        cs[i] = math.sqrt(cs[i] * cs[i] + 4.0 / 3.0 * shear / rho[i])
+        cs[i] = math.sqrt(cs[i] * cs[i] + 4.0 / 3.0 * G[i] / rho[i])
 
 
 @nb.njit(cache=True)

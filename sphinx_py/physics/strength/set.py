@@ -120,9 +120,7 @@ class StrengthSet:
         su.von_mises_limit(p.S, p.G, p.Y, p.rho, n, False, p.eps_p, p.w_p)
         if self.fracture is not None:   # degraded P and S, before the ghost refresh
             self.fracture.apply(p)
-        # a failed particle has no shear (its S is removed), a damaged one (1 - D) of it
-        su.longitudinal_sound_speed(p.cs, p.G, p.rho, n,
-                                    p.damage if self.failure else self._no_damage)
+        su.longitudinal_sound_speed(p.cs, p.G, p.rho, n)
 
     def _elastic_energy(self, p, n):
         if self._scratch.size < n:
