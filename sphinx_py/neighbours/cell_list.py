@@ -13,7 +13,10 @@ The candidate loop is most of the cost (3D: some 3 candidates per stored pair, i
 test (each candidate is written at the end of the list, which moves on only if it passes),
 unsigned indices (no negative-index wraparound), and the rare cases (a particle beyond the common
 reach, a list that is full) in loops of their own.  Rows of cells that lie wholly beyond the
-reach are skipped.  None of this changes which pairs are listed or their order.
+reach are skipped.  None of this changes which pairs are listed or their order.  Not done, as
+measured slower: trimming the cells at a row's ends beyond the reach (a quarter fewer
+candidates in 3D, but on a lattice every run had the same length, which the branch predictor
+learns, and trimmed runs do not), and a vectorised test followed by a compaction (runs too short).
 """
 from __future__ import annotations
 
@@ -162,8 +165,9 @@ def _fill_pairs(x, h, n_owned, support, side, common_reach, max_cells, pair_i, p
                 if gap2_z + _gap2(y, cy, lower[1], side, s_y) >= wide2:
                     continue
                 row = z * dims_y + y
-                first = counts[row * dims_x + x_low]
-                last = counts[row * dims_x + x_high + 1]
+                base = np.uint64(row * dims_x)
+                first = counts[base + np.uint64(x_low)]
+                last = counts[base + np.uint64(x_high + 1)]
                 if not large and row == own_row:
                     first = max(first, s + 1)
                 if large:
