@@ -175,7 +175,9 @@ def _fill_pairs(x, h, n_owned, support, side, common_reach, max_cells, pair_i, p
                 elif count + (last - first) <= capacity:
                     # the hot loop: no branch on the test (a third of the candidates pass):
                     # each candidate is written at count, which moves on if it passes; unsigned
-                    # indices spare the negative-index wraparound
+                    # indices spare the negative-index wraparound.  One loop per dimension: a
+                    # single loop with `if ndim > 1` terms (which the filter in verlet.py uses)
+                    # measured 2-8% slower here in 2D, this being the search's hot loop
                     a, b = np.uint64(first), np.uint64(last)
                     if ndim == 3:
                         for t in range(a, b):

@@ -30,43 +30,27 @@ def _active_pairs(x, h, support, cand_i, cand_j, out_i, out_j):
     """Candidates within support * max(h_i, h_j): the test of cell_list._fill_pairs, bit for bit
     (the squared difference does not depend on the sign of x_i - x_j).  As there, no branch on
     the test (each candidate is written at count, which moves on if it passes: count <= p, so
-    out_i needs only the candidates' length), unsigned indices, and a loop per dimension."""
+    out_i needs only the candidates' length), and unsigned indices; ndim is the same
+    for the whole loop, which LLVM compiles once per dimension."""
     ndim = x.shape[1]
     if out_i.size < cand_i.size or out_j.size < cand_i.size:
         raise ValueError("active pair storage shorter than the candidates")
     count = 0
-    if ndim == 3:
-        for p in range(cand_i.size):
-            a, b = cand_i[p], cand_j[p]
-            i, j = np.uint64(a), np.uint64(b)
-            limit = max(support * h[i], support * h[j])
-            d_x = x[i, 0] - x[j, 0]
+    for p in range(cand_i.size):
+        a, b = cand_i[p], cand_j[p]
+        i, j = np.uint64(a), np.uint64(b)
+        limit = max(support * h[i], support * h[j])
+        d_x = x[i, 0] - x[j, 0]
+        r2 = d_x * d_x
+        if ndim > 1:
             d_y = x[i, 1] - x[j, 1]
+            r2 += d_y * d_y
+        if ndim > 2:
             d_z = x[i, 2] - x[j, 2]
-            r2 = d_x * d_x + d_y * d_y + d_z * d_z
-            out_i[np.uint64(count)] = a
-            out_j[np.uint64(count)] = b
-            count += r2 < limit * limit
-    elif ndim == 2:
-        for p in range(cand_i.size):
-            a, b = cand_i[p], cand_j[p]
-            i, j = np.uint64(a), np.uint64(b)
-            limit = max(support * h[i], support * h[j])
-            d_x = x[i, 0] - x[j, 0]
-            d_y = x[i, 1] - x[j, 1]
-            r2 = d_x * d_x + d_y * d_y
-            out_i[np.uint64(count)] = a
-            out_j[np.uint64(count)] = b
-            count += r2 < limit * limit
-    else:
-        for p in range(cand_i.size):
-            a, b = cand_i[p], cand_j[p]
-            i, j = np.uint64(a), np.uint64(b)
-            limit = max(support * h[i], support * h[j])
-            d_x = x[i, 0] - x[j, 0]
-            out_i[np.uint64(count)] = a
-            out_j[np.uint64(count)] = b
-            count += d_x * d_x < limit * limit
+            r2 += d_z * d_z
+        out_i[np.uint64(count)] = a
+        out_j[np.uint64(count)] = b
+        count += r2 < limit * limit
     return count
 
 
